@@ -1,0 +1,9 @@
+//! egress: what an ejection seat does to the person in it.
+//!
+//! See `ARCHITECTURE.md` for the layout: input specs (serde, mirroring RON/CSV files) -> validated
+//! immutable models in SI -> mutable simulation state -> ordered stages per step -> recorded outputs.
+
+pub mod error;
+pub mod units;
+
+pub use error::{Error, Result};
