@@ -1,0 +1,234 @@
+//! Lumped Dynamic C.G. model parameters: the RON spec (US or SI units at the edge) and the validated
+//! immutable model in SI.
+//!
+//! The seed paper (D'Aulerio, NADC; Figure 10/11) models the occupant C.G. relative to the seat as a
+//! mass on a spring-damper: `d'' + 2 c w0 d' + w0^2 d = A(t)`, `w0^2 = k/m`, with `d` the compression
+//! (C.G. toward the seat pan) and `A` the seat acceleration. Bilinear: slope `k1` up to the bottoming
+//! distance `Dbot`, slope `k2` beyond. `k` is identifiable only together with the mass, so every
+//! parameter set carries the occupant weight or mass.
+
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+use crate::units::{INCH, LBF_PER_IN, LB_MASS};
+use crate::{Error, Result};
+
+/// How the damping ratio applies to the two phases of the bilinear spring.
+///
+/// The paper says only that "the same damping coefficient was used for both phases", and its Table 2
+/// gives one `c` as a fraction of critical damping. egress's default, [`DampingMode::RatioEachPhase`],
+/// reads that as the same *fraction of critical* in each phase (physical damping `b_i = 2 c sqrt(k_i m)`
+/// changes at `Dbot`). [`DampingMode::OneCoefficient`] keeps one physical coefficient
+/// `b = 2 c sqrt(k1 m)` for both phases. For the linear model both are identical.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum DampingMode {
+    /// The damping ratio is a fraction of critical damping of each phase (default).
+    #[default]
+    RatioEachPhase,
+    /// One physical damping coefficient `b = 2 c sqrt(k1 m)` [N s/m] for both phases.
+    OneCoefficient,
+}
+
+impl DampingMode {
+    /// Name used in files and JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            DampingMode::RatioEachPhase => "RatioEachPhase",
+            DampingMode::OneCoefficient => "OneCoefficient",
+        }
+    }
+}
+
+/// Spring of the lumped model as written in a parameter file: exactly one unit of each quantity.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub enum SpringSpec {
+    /// Linear spring.
+    Linear {
+        /// Stiffness [lbf/in].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        k_lb_per_in: Option<f64>,
+        /// Stiffness [N/m].
+        #[serde(default, rename = "k_N_per_m", skip_serializing_if = "Option::is_none")]
+        k_n_per_m: Option<f64>,
+    },
+    /// Bilinear (bottoming) spring.
+    Bilinear {
+        /// Stiffness before bottoming [lbf/in].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        k1_lb_per_in: Option<f64>,
+        /// Stiffness before bottoming [N/m].
+        #[serde(default, rename = "k1_N_per_m", skip_serializing_if = "Option::is_none")]
+        k1_n_per_m: Option<f64>,
+        /// Stiffness after bottoming [lbf/in].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        k2_lb_per_in: Option<f64>,
+        /// Stiffness after bottoming [N/m].
+        #[serde(default, rename = "k2_N_per_m", skip_serializing_if = "Option::is_none")]
+        k2_n_per_m: Option<f64>,
+        /// Bottoming distance, compression from the pre-pulse position [in].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        dbot_in: Option<f64>,
+        /// Bottoming distance, compression from the pre-pulse position [m].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        dbot_m: Option<f64>,
+    },
+}
+
+/// A lumped parameter file (RON), e.g. `validation/table2/tower-145lb.ron`.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct LumpedSpec {
+    /// Free-text name of the parameter set.
+    #[serde(default)]
+    pub name: String,
+    /// Where the values come from.
+    #[serde(default)]
+    pub source: String,
+    /// Occupant weight [lbf] (give this or `mass_kg`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub weight_lb: Option<f64>,
+    /// Occupant mass [kg] (give this or `weight_lb`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass_kg: Option<f64>,
+    /// The spring.
+    pub spring: SpringSpec,
+    /// Damping as a fraction of critical damping [-].
+    pub damping_ratio: f64,
+    /// How the damping ratio applies to the bilinear phases (default `RatioEachPhase`).
+    #[serde(default)]
+    pub damping: DampingMode,
+}
+
+/// Validated spring law in SI.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub enum Spring {
+    /// Linear spring of stiffness `k` [N/m].
+    Linear {
+        /// Stiffness [N/m], > 0.
+        k: f64,
+    },
+    /// Bilinear spring: `k1` [N/m] for compression up to `dbot` [m], `k2` [N/m] beyond.
+    Bilinear {
+        /// Stiffness before bottoming [N/m], > 0.
+        k1: f64,
+        /// Stiffness after bottoming [N/m], > 0.
+        k2: f64,
+        /// Bottoming distance [m], compression from the pre-pulse (t = 0) position, > 0.
+        dbot: f64,
+    },
+}
+
+/// The validated, immutable lumped model in SI.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LumpedModel {
+    /// Occupant mass [kg], > 0.
+    pub mass_kg: f64,
+    /// The spring.
+    pub spring: Spring,
+    /// Damping ratio, a fraction of critical damping [-], >= 0.
+    pub damping_ratio: f64,
+    /// How the damping ratio applies to the bilinear phases.
+    pub damping: DampingMode,
+}
+
+fn one_of(src: &str, field_a: &str, a: Option<f64>, field_b: &str, b: Option<f64>, scale_a: f64) -> Result<(f64, String)> {
+    match (a, b) {
+        (Some(v), None) => Ok((v * scale_a, field_a.to_string())),
+        (None, Some(v)) => Ok((v, field_b.to_string())),
+        (Some(_), Some(_)) => Err(Error::invalid(src, field_a, format!("give either `{field_a}` or `{field_b}`, not both"))),
+        (None, None) => Err(Error::invalid(src, field_b, format!("missing: give `{field_a}` or `{field_b}`"))),
+    }
+}
+
+fn positive(src: &str, field: &str, v: f64) -> Result<f64> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(Error::invalid(src, field, format!("must be a finite number > 0, got {v}")))
+    }
+}
+
+impl LumpedModel {
+    /// Build and validate a model directly from SI values; `src` names the origin in errors.
+    pub fn new(src: &str, mass_kg: f64, spring: Spring, damping_ratio: f64, damping: DampingMode) -> Result<Self> {
+        positive(src, "mass_kg", mass_kg)?;
+        match spring {
+            Spring::Linear { k } => {
+                positive(src, "k_N_per_m", k)?;
+            }
+            Spring::Bilinear { k1, k2, dbot } => {
+                positive(src, "k1_N_per_m", k1)?;
+                positive(src, "k2_N_per_m", k2)?;
+                positive(src, "dbot_m", dbot)?;
+            }
+        }
+        if !(damping_ratio.is_finite() && damping_ratio >= 0.0) {
+            return Err(Error::invalid(src, "damping_ratio", format!("must be a finite number >= 0, got {damping_ratio}")));
+        }
+        Ok(LumpedModel { mass_kg, spring, damping_ratio, damping })
+    }
+
+    /// Validate a parsed spec; `src` names the file in errors.
+    pub fn from_spec(src: &str, spec: &LumpedSpec) -> Result<Self> {
+        let (mass, mfield) = one_of(src, "weight_lb", spec.weight_lb, "mass_kg", spec.mass_kg, LB_MASS)?;
+        positive(src, &mfield, mass)?;
+        let spring = match &spec.spring {
+            SpringSpec::Linear { k_lb_per_in, k_n_per_m } => {
+                let (k, f) = one_of(src, "spring.k_lb_per_in", *k_lb_per_in, "spring.k_N_per_m", *k_n_per_m, LBF_PER_IN)?;
+                Spring::Linear { k: positive(src, &f, k)? }
+            }
+            SpringSpec::Bilinear { k1_lb_per_in, k1_n_per_m, k2_lb_per_in, k2_n_per_m, dbot_in, dbot_m } => {
+                let (k1, f1) = one_of(src, "spring.k1_lb_per_in", *k1_lb_per_in, "spring.k1_N_per_m", *k1_n_per_m, LBF_PER_IN)?;
+                let (k2, f2) = one_of(src, "spring.k2_lb_per_in", *k2_lb_per_in, "spring.k2_N_per_m", *k2_n_per_m, LBF_PER_IN)?;
+                let (d, f3) = one_of(src, "spring.dbot_in", *dbot_in, "spring.dbot_m", *dbot_m, INCH)?;
+                Spring::Bilinear { k1: positive(src, &f1, k1)?, k2: positive(src, &f2, k2)?, dbot: positive(src, &f3, d)? }
+            }
+        };
+        LumpedModel::new(src, mass, spring, spec.damping_ratio, spec.damping)
+    }
+
+    /// Parse and validate RON text; `src` names the file in errors (with line and column).
+    pub fn from_ron_str(src: &str, text: &str) -> Result<Self> {
+        let spec: LumpedSpec = ron::from_str(text).map_err(|e| Error::ron(Path::new(src), &e))?;
+        LumpedModel::from_spec(src, &spec)
+    }
+
+    /// Load and validate a RON parameter file.
+    pub fn load(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        LumpedModel::from_ron_str(&path.display().to_string(), &text)
+    }
+
+    /// The spec (SI fields) of this model, for writing a parameter file.
+    pub fn to_spec(&self, name: &str, source: &str) -> LumpedSpec {
+        let spring = match self.spring {
+            Spring::Linear { k } => SpringSpec::Linear { k_lb_per_in: None, k_n_per_m: Some(k) },
+            Spring::Bilinear { k1, k2, dbot } => SpringSpec::Bilinear {
+                k1_lb_per_in: None,
+                k1_n_per_m: Some(k1),
+                k2_lb_per_in: None,
+                k2_n_per_m: Some(k2),
+                dbot_in: None,
+                dbot_m: Some(dbot),
+            },
+        };
+        LumpedSpec {
+            name: name.into(),
+            source: source.into(),
+            weight_lb: None,
+            mass_kg: Some(self.mass_kg),
+            spring,
+            damping_ratio: self.damping_ratio,
+            damping: self.damping,
+        }
+    }
+
+    /// Natural frequency of the first (pre-bottoming) phase [rad/s].
+    pub fn omega1(&self) -> f64 {
+        match self.spring {
+            Spring::Linear { k } => (k / self.mass_kg).sqrt(),
+            Spring::Bilinear { k1, .. } => (k1 / self.mass_kg).sqrt(),
+        }
+    }
+}

@@ -1,0 +1,256 @@
+//! Exact solution of the lumped model for a sampled seat acceleration.
+//!
+//! Input model: the seat acceleration is linear between samples (first-order hold). Over each sample
+//! interval the linear and each phase of the bilinear model are linear ODEs with affine forcing, solved
+//! in closed form ([`super::exact`]); the kink at `Dbot` is located inside the interval by bracketing the
+//! closed-form trajectory (to ~1e-18 s) and the solution restarts from the crossing in the other phase.
+//! The result is exact for piecewise-linear inputs up to round-off: there is no integrator truncation.
+//!
+//! Assumption, checked: at most one velocity reversal per sample interval, which holds when
+//! `h * w_max <= 1` (h the largest sample interval, w_max the largest phase frequency); coarser sampling is
+//! rejected with an error.
+
+use super::exact::{Oscillator, Transition};
+use super::params::{DampingMode, LumpedModel, Spring};
+use crate::{Error, Result};
+
+/// Time history of the lumped model's response at the input sample times.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Response {
+    /// Sample times [s] (copied from the input).
+    pub time_s: Vec<f64>,
+    /// Occupant C.G. position relative to the seat minus its t = 0 value [m], along the seat's direction
+    /// of motion: negative toward the seat pan (the CSV contract's `cg_disp`; = -compression).
+    pub cg_disp_m: Vec<f64>,
+    /// Rate of `cg_disp` [m/s], same axis and sign.
+    pub cg_vel_m_per_s: Vec<f64>,
+}
+
+/// The two linear phases of a model, precomputed.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Phases {
+    /// Pre-bottoming phase (or the only phase of the linear model).
+    pub p1: Oscillator,
+    /// Bottomed phase, with its constant forcing offset `(w2_2 - w2_1) dbot` [m/s^2].
+    pub p2: Option<(Oscillator, f64)>,
+    /// Bottoming compression [m] (infinite for the linear model).
+    pub dbot: f64,
+}
+
+impl Phases {
+    pub(crate) fn of(model: &LumpedModel) -> Phases {
+        let m = model.mass_kg;
+        let z = model.damping_ratio;
+        match model.spring {
+            Spring::Linear { k } => {
+                let w2 = k / m;
+                Phases { p1: Oscillator { c: 2.0 * z * w2.sqrt(), w2 }, p2: None, dbot: f64::INFINITY }
+            }
+            Spring::Bilinear { k1, k2, dbot } => {
+                let w21 = k1 / m;
+                let w22 = k2 / m;
+                let c1 = 2.0 * z * w21.sqrt();
+                let c2 = match model.damping {
+                    DampingMode::RatioEachPhase => 2.0 * z * w22.sqrt(),
+                    DampingMode::OneCoefficient => c1,
+                };
+                Phases {
+                    p1: Oscillator { c: c1, w2: w21 },
+                    p2: Some((Oscillator { c: c2, w2: w22 }, (w22 - w21) * dbot)),
+                    dbot,
+                }
+            }
+        }
+    }
+
+    /// Largest phase natural frequency [rad/s].
+    pub(crate) fn w_max(&self) -> f64 {
+        let w = self.p1.w2.sqrt();
+        self.p2.map_or(w, |(p, _)| w.max(p.w2.sqrt()))
+    }
+}
+
+/// Mutable stepping state: compression `x` [m], its rate `v` [m/s], and the phase.
+struct Stepper {
+    ph: Phases,
+    x: f64,
+    v: f64,
+    bottomed: bool,
+    cache_h: f64,
+    cache: [Transition; 2],
+}
+
+const BISECT_ITERS: usize = 64;
+const MAX_CROSSINGS_PER_INTERVAL: usize = 6;
+
+impl Stepper {
+    fn new(ph: Phases) -> Self {
+        let id = Transition { e: [[1.0, 0.0], [0.0, 1.0]] };
+        Stepper { ph, x: 0.0, v: 0.0, bottomed: false, cache_h: f64::NAN, cache: [id, id] }
+    }
+
+    #[inline]
+    fn phase(&self) -> (Oscillator, f64) {
+        if self.bottomed {
+            self.ph.p2.expect("bottomed implies bilinear")
+        } else {
+            (self.ph.p1, 0.0)
+        }
+    }
+
+    /// Advance over one sample interval of length `h` with forcing `u0 + u1 tau` [m/s^2].
+    fn step(&mut self, h: f64, u0: f64, u1: f64) {
+        if h != self.cache_h {
+            self.cache_h = h;
+            self.cache[0] = self.ph.p1.transition(h);
+            if let Some((p2, _)) = self.ph.p2 {
+                self.cache[1] = p2.transition(h);
+            }
+        }
+        let mut tau0 = 0.0;
+        for _ in 0..=MAX_CROSSINGS_PER_INTERVAL {
+            let (osc, off) = self.phase();
+            let rem = h - tau0;
+            let uu0 = u0 + u1 * tau0 + off;
+            let (x1, v1) = if tau0 == 0.0 {
+                osc.advance(&self.cache[self.bottomed as usize], rem, self.x, self.v, uu0, u1)
+            } else {
+                osc.state_at(rem, self.x, self.v, uu0, u1)
+            };
+            if self.ph.p2.is_none() {
+                self.x = x1;
+                self.v = v1;
+                return;
+            }
+            let dbot = self.ph.dbot;
+            // `other(x)`: x lies strictly in the other phase's region.
+            let other = |x: f64, bottomed: bool| if bottomed { x < dbot } else { x > dbot };
+            let mut hi = None;
+            if other(x1, self.bottomed) {
+                hi = Some(rem);
+            } else if (self.v > 0.0 && v1 < 0.0) || (self.v < 0.0 && v1 > 0.0) {
+                // One velocity reversal inside: is the extremum on the other side of Dbot?
+                let (mut a, mut b) = (0.0, rem);
+                for _ in 0..BISECT_ITERS {
+                    let m = 0.5 * (a + b);
+                    let (_, vm) = osc.state_at(m, self.x, self.v, uu0, u1);
+                    if (vm > 0.0) == (self.v > 0.0) {
+                        a = m;
+                    } else {
+                        b = m;
+                    }
+                }
+                let (xm, _) = osc.state_at(b, self.x, self.v, uu0, u1);
+                if other(xm, self.bottomed) {
+                    hi = Some(b);
+                }
+            }
+            let Some(hi) = hi else {
+                self.x = x1;
+                self.v = v1;
+                return;
+            };
+            // Bracket the crossing in (0, hi]: `a` on this side, `b` on the other side.
+            let (mut a, mut b) = (0.0, hi);
+            for _ in 0..BISECT_ITERS {
+                let m = 0.5 * (a + b);
+                if m <= a || m >= b {
+                    break;
+                }
+                let (xm, _) = osc.state_at(m, self.x, self.v, uu0, u1);
+                if other(xm, self.bottomed) {
+                    b = m;
+                } else {
+                    a = m;
+                }
+            }
+            let (_, vc) = osc.state_at(b, self.x, self.v, uu0, u1);
+            self.x = dbot;
+            self.v = vc;
+            self.bottomed = !self.bottomed;
+            tau0 += b;
+            if tau0 >= h {
+                return;
+            }
+        }
+        // Pathological chatter at Dbot (grazing with near-zero velocity): accept the last phase's result.
+        let (osc, off) = self.phase();
+        let rem = h - tau0;
+        let (x1, v1) = osc.state_at(rem, self.x, self.v, u0 + u1 * tau0 + off, u1);
+        self.x = x1;
+        self.v = v1;
+    }
+}
+
+/// Check a sampled input: equal lengths, at least 2 samples, finite values, strictly increasing time.
+pub fn check_input(src: &str, time_s: &[f64], accel: &[f64]) -> Result<()> {
+    if time_s.len() != accel.len() {
+        return Err(Error::input(src, format!("time has {} samples but acceleration has {}", time_s.len(), accel.len())));
+    }
+    if time_s.len() < 2 {
+        return Err(Error::input(src, "need at least 2 samples"));
+    }
+    for (i, (&t, &a)) in time_s.iter().zip(accel).enumerate() {
+        if !t.is_finite() || !a.is_finite() {
+            return Err(Error::input(src, format!("sample {i}: non-finite value (t = {t}, a = {a})")));
+        }
+        if i > 0 && t <= time_s[i - 1] {
+            return Err(Error::input(src, format!("sample {i}: time {t} s is not after {} s", time_s[i - 1])));
+        }
+    }
+    Ok(())
+}
+
+/// Largest sample interval [s].
+pub(crate) fn max_dt(time_s: &[f64]) -> f64 {
+    time_s.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max)
+}
+
+/// Fill `out` with `cg_disp` [m] (negative toward the pan) at each sample; the input is assumed checked.
+/// State at `time_s[0]` is rest at the pre-pulse position.
+pub(crate) fn simulate_into(ph: &Phases, time_s: &[f64], accel: &[f64], out: &mut [f64], vel: Option<&mut [f64]>) {
+    let mut st = Stepper::new(*ph);
+    out[0] = 0.0;
+    let mut vel = vel;
+    if let Some(v) = vel.as_deref_mut() {
+        v[0] = 0.0;
+    }
+    for i in 0..time_s.len() - 1 {
+        let h = time_s[i + 1] - time_s[i];
+        let u1 = (accel[i + 1] - accel[i]) / h;
+        st.step(h, accel[i], u1);
+        out[i + 1] = -st.x;
+        if let Some(v) = vel.as_deref_mut() {
+            v[i + 1] = -st.v;
+        }
+    }
+}
+
+/// Check that the sampling resolves the model (`h * w_max <= 1`).
+pub(crate) fn check_resolution(src: &str, ph: &Phases, time_s: &[f64]) -> Result<()> {
+    let h = max_dt(time_s);
+    let w = ph.w_max();
+    if h * w > 1.0 {
+        return Err(Error::input(
+            src,
+            format!("sampling too coarse for the model: largest interval {h:.3e} s x natural frequency {w:.1} rad/s = {:.2} > 1; resample finer", h * w),
+        ));
+    }
+    Ok(())
+}
+
+/// Simulate `model` driven by the seat acceleration `accel_mps2` [m/s^2, positive along the seat's
+/// direction of motion] sampled at `time_s` [s]. The occupant is at rest at `time_s[0]`.
+/// `src` names the input in error messages.
+pub fn simulate(src: &str, model: &LumpedModel, time_s: &[f64], accel_mps2: &[f64]) -> Result<Response> {
+    check_input(src, time_s, accel_mps2)?;
+    let ph = Phases::of(model);
+    check_resolution(src, &ph, time_s)?;
+    let mut d = vec![0.0; time_s.len()];
+    let mut v = vec![0.0; time_s.len()];
+    simulate_into(&ph, time_s, accel_mps2, &mut d, Some(&mut v));
+    if let Some(i) = d.iter().position(|x| !x.is_finite()) {
+        return Err(Error::Diverged { time_s: time_s[i], location: "lumped C.G.".into(), msg: "non-finite displacement".into() });
+    }
+    Ok(Response { time_s: time_s.to_vec(), cg_disp_m: d, cg_vel_m_per_s: v })
+}
