@@ -5,6 +5,8 @@
 
 pub mod error;
 pub mod lumped;
+pub mod output;
+pub mod testdata;
 pub mod units;
 
 pub use error::{Error, Result};
