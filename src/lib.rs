@@ -5,5 +5,7 @@
 
 pub mod error;
 pub mod units;
+pub mod cfc;
+pub mod reduce;
 
 pub use error::{Error, Result};
