@@ -56,7 +56,10 @@ impl Cfc {
             180 => Ok(Cfc::Cfc180),
             600 => Ok(Cfc::Cfc600),
             1000 => Ok(Cfc::Cfc1000),
-            _ => Err(Error::input("cfc", format!("unknown channel frequency class {n}; expected 60, 180, 600 or 1000"))),
+            _ => Err(Error::input(
+                "cfc",
+                format!("unknown channel frequency class {n}; expected 60, 180, 600 or 1000"),
+            )),
         }
     }
 
@@ -173,13 +176,24 @@ fn pad_odd(x: &[f64], p: usize) -> Vec<f64> {
 /// which the bilinear-transformed prewarp `wa` is no longer finite and positive).
 pub fn cfc_filter(x: &[f64], dt_s: f64, cfc: Cfc) -> Result<Vec<f64>> {
     if x.len() < 3 {
-        return Err(Error::input(SOURCE, format!("need at least 3 samples to filter, got {}", x.len())));
+        return Err(Error::input(
+            SOURCE,
+            format!("need at least 3 samples to filter, got {}", x.len()),
+        ));
     }
     if let Some(i) = x.iter().position(|v| !v.is_finite()) {
-        return Err(Error::invalid(SOURCE, format!("x[{i}]"), format!("sample is not finite ({})", x[i])));
+        return Err(Error::invalid(
+            SOURCE,
+            format!("x[{i}]"),
+            format!("sample is not finite ({})", x[i]),
+        ));
     }
     if !(dt_s.is_finite() && dt_s > 0.0) {
-        return Err(Error::invalid(SOURCE, "dt_s", format!("sample interval must be finite and > 0 s, got {dt_s}")));
+        return Err(Error::invalid(
+            SOURCE,
+            "dt_s",
+            format!("sample interval must be finite and > 0 s, got {dt_s}"),
+        ));
     }
     let section = Section::new(cfc, dt_s)?;
     let p = pad_len(x.len(), dt_s);

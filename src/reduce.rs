@@ -88,33 +88,55 @@ pub fn reduce(
         return Err(Error::invalid(
             source,
             format!("time_s[{}]", i + 1),
-            format!("times must be strictly increasing ({} after {})", time_s[i + 1], time_s[i]),
+            format!(
+                "times must be strictly increasing ({} after {})",
+                time_s[i + 1],
+                time_s[i]
+            ),
         ));
     }
     let i0 = time_s.partition_point(|&t| t < 0.0);
     if n - i0 < 2 {
-        return Err(Error::input(source, format!("need at least 2 samples at t >= 0 s, got {}", n - i0)));
+        return Err(Error::input(
+            source,
+            format!("need at least 2 samples at t >= 0 s, got {}", n - i0),
+        ));
     }
 
     let mut seat = seat_accel_mps2.to_vec();
     let mut occ = occupant_accel_mps2.to_vec();
     let (mean_seat, mean_occ) = if opts.remove_pretrigger_mean {
         if i0 == 0 {
-            return Err(Error::input(source, "pre-trigger mean removal needs samples at t < 0 s, found none"));
+            return Err(Error::input(
+                source,
+                "pre-trigger mean removal needs samples at t < 0 s, found none",
+            ));
         }
-        (Some(subtract_mean_of_prefix(&mut seat, i0)), Some(subtract_mean_of_prefix(&mut occ, i0)))
+        (
+            Some(subtract_mean_of_prefix(&mut seat, i0)),
+            Some(subtract_mean_of_prefix(&mut occ, i0)),
+        )
     } else {
         (None, None)
     };
 
     if let Some(cfc) = opts.cfc {
         let dt = uniform_dt(source, time_s)?;
-        seat = cfc_filter(&seat, dt, cfc)?;
-        occ = cfc_filter(&occ, dt, cfc)?;
+        // Re-home the filter's errors on `source` so that they name the data file.
+        let filter = |x: &[f64], channel: &str| {
+            cfc_filter(x, dt, cfc)
+                .map_err(|e| Error::input(source, format!("{channel} channel: {e}")))
+        };
+        seat = filter(&seat, "seat")?;
+        occ = filter(&occ, "occupant")?;
     }
 
     let time = &time_s[i0..];
-    let rel: Vec<f64> = occ[i0..].iter().zip(&seat[i0..]).map(|(o, s)| o - s).collect();
+    let rel: Vec<f64> = occ[i0..]
+        .iter()
+        .zip(&seat[i0..])
+        .map(|(o, s)| o - s)
+        .collect();
     let vel = cumulative_trapezoid(time, &rel);
     let disp = cumulative_trapezoid(time, &vel);
     Ok(Reduced {
@@ -131,7 +153,11 @@ pub fn reduce(
 /// `Err` naming the first non-finite element of `values` (`field[i]`).
 fn check_finite(source: &str, field: &str, values: &[f64]) -> Result<()> {
     match values.iter().position(|v| !v.is_finite()) {
-        Some(i) => Err(Error::invalid(source, format!("{field}[{i}]"), format!("value is not finite ({})", values[i]))),
+        Some(i) => Err(Error::invalid(
+            source,
+            format!("{field}[{i}]"),
+            format!("value is not finite ({})", values[i]),
+        )),
         None => Ok(()),
     }
 }
