@@ -8,5 +8,7 @@ pub mod lumped;
 pub mod output;
 pub mod testdata;
 pub mod units;
+pub mod cfc;
+pub mod reduce;
 
 pub use error::{Error, Result};
