@@ -3,12 +3,14 @@
 //! See `ARCHITECTURE.md` for the layout: input specs (serde, mirroring RON/CSV files) -> validated
 //! immutable models in SI -> mutable simulation state -> ordered stages per step -> recorded outputs.
 
+pub mod cfc;
 pub mod error;
+pub mod fit;
 pub mod lumped;
 pub mod output;
+pub mod paper;
+pub mod reduce;
 pub mod testdata;
 pub mod units;
-pub mod cfc;
-pub mod reduce;
 
 pub use error::{Error, Result};

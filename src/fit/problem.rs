@@ -39,6 +39,19 @@ impl FitSeries {
         })
     }
 
+    /// Every `step`-th sample (always keeping the first), for cheap coarse searches. Both the seat
+    /// acceleration and the data are subsampled; the lumped solver's first-order hold then sees a coarser
+    /// approximation of the same pulse, good enough to locate the basin of the optimum.
+    pub fn decimated(&self, step: usize) -> FitSeries {
+        let pick = |v: &[f64]| v.iter().step_by(step.max(1)).copied().collect::<Vec<f64>>();
+        FitSeries {
+            name: self.name.clone(),
+            time_s: pick(&self.time_s),
+            seat_accel_mps2: pick(&self.seat_accel_mps2),
+            cg_disp_m: pick(&self.cg_disp_m),
+        }
+    }
+
     /// Largest compression seen in the data [m] (= -min cg_disp).
     pub fn max_compression(&self) -> f64 {
         self.cg_disp_m.iter().fold(0.0f64, |m, &d| m.max(-d))

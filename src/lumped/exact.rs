@@ -69,8 +69,9 @@ impl Oscillator {
     /// Particular solution `x_p(tau) = alpha + beta tau` of `x'' + c x' + w2 x = u0 + u1 tau`.
     #[inline]
     pub fn particular(&self, u0: f64, u1: f64) -> (f64, f64) {
-        let beta = u1 / self.w2;
-        let alpha = (u0 - self.c * beta) / self.w2;
+        let inv = 1.0 / self.w2;
+        let beta = u1 * inv;
+        let alpha = (u0 - self.c * beta) * inv;
         (alpha, beta)
     }
 

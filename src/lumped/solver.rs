@@ -80,7 +80,44 @@ struct Stepper {
     cache: [Transition; 2],
 }
 
-const BISECT_ITERS: usize = 64;
+const ROOT_ITERS: usize = 80;
+
+/// Root of `f` in `[a, b]`, where `f(t) = (value, derivative)` changes sign between `a` and `b` (the sign
+/// at `a` may be 0, meaning "this side"): Newton steps kept inside a shrinking bracket, bisection when a
+/// step leaves it. Returns the end of the final bracket on `b`'s side, so the state there is on the far
+/// side of the root (to ~1e-18 s).
+fn find_root(a: f64, b: f64, f: impl Fn(f64) -> (f64, f64)) -> f64 {
+    let (fb, _) = f(b);
+    let far_positive = fb > 0.0;
+    let is_far = |v: f64| if far_positive { v > 0.0 } else { v < 0.0 };
+    let (mut lo, mut hi) = (a, b);
+    let mut t = 0.5 * (lo + hi);
+    for _ in 0..ROOT_ITERS {
+        let (ft, dft) = f(t);
+        if is_far(ft) {
+            hi = t;
+        } else {
+            lo = t;
+        }
+        if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(1e-300) {
+            break;
+        }
+        let step = ft / dft;
+        if dft != 0.0 && step.abs() <= 4.0 * f64::EPSILON * hi.abs().max(1e-300) {
+            // Newton has converged: step just past the root onto the far side and stop there.
+            let c = t - step + 8.0 * f64::EPSILON * hi.abs().max(1e-300);
+            if c > lo && c <= hi && is_far(f(c).0) {
+                return c;
+            }
+        }
+        let newton = t - step;
+        t = if dft != 0.0 && newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
+        if t <= lo || t >= hi {
+            t = 0.5 * (lo + hi);
+        }
+    }
+    hi
+}
 const MAX_CROSSINGS_PER_INTERVAL: usize = 6;
 
 impl Stepper {
@@ -100,7 +137,9 @@ impl Stepper {
 
     /// Advance over one sample interval of length `h` with forcing `u0 + u1 tau` [m/s^2].
     fn step(&mut self, h: f64, u0: f64, u1: f64) {
-        if h != self.cache_h {
+        // Sample intervals of a uniform grid differ in the last bits; reuse the transition matrix when the
+        // interval agrees to 1e-12 relative (the induced error is ~1e-12 w h, far below round-off growth).
+        if (h - self.cache_h).abs() > 1e-12 * h || self.cache_h.is_nan() {
             self.cache_h = h;
             self.cache[0] = self.ph.p1.transition(h);
             if let Some((p2, _)) = self.ph.p2 {
@@ -130,16 +169,12 @@ impl Stepper {
                 hi = Some(rem);
             } else if (self.v > 0.0 && v1 < 0.0) || (self.v < 0.0 && v1 > 0.0) {
                 // One velocity reversal inside: is the extremum on the other side of Dbot?
-                let (mut a, mut b) = (0.0, rem);
-                for _ in 0..BISECT_ITERS {
-                    let m = 0.5 * (a + b);
-                    let (_, vm) = osc.state_at(m, self.x, self.v, uu0, u1);
-                    if (vm > 0.0) == (self.v > 0.0) {
-                        a = m;
-                    } else {
-                        b = m;
-                    }
-                }
+                let (x0, v0) = (self.x, self.v);
+                let b = find_root(0.0, rem, |m| {
+                    let (xm, vm) = osc.state_at(m, x0, v0, uu0, u1);
+                    // v' = u - c v - w2 x
+                    (vm, uu0 + u1 * m - osc.c * vm - osc.w2 * xm)
+                });
                 let (xm, _) = osc.state_at(b, self.x, self.v, uu0, u1);
                 if other(xm, self.bottomed) {
                     hi = Some(b);
@@ -150,20 +185,12 @@ impl Stepper {
                 self.v = v1;
                 return;
             };
-            // Bracket the crossing in (0, hi]: `a` on this side, `b` on the other side.
-            let (mut a, mut b) = (0.0, hi);
-            for _ in 0..BISECT_ITERS {
-                let m = 0.5 * (a + b);
-                if m <= a || m >= b {
-                    break;
-                }
-                let (xm, _) = osc.state_at(m, self.x, self.v, uu0, u1);
-                if other(xm, self.bottomed) {
-                    b = m;
-                } else {
-                    a = m;
-                }
-            }
+            // Locate the crossing in (0, hi]: x(tau) - dbot changes sign there.
+            let (x0, v0) = (self.x, self.v);
+            let b = find_root(0.0, hi, |m| {
+                let (xm, vm) = osc.state_at(m, x0, v0, uu0, u1);
+                (xm - dbot, vm)
+            });
             let (_, vc) = osc.state_at(b, self.x, self.v, uu0, u1);
             self.x = dbot;
             self.v = vc;
@@ -215,9 +242,15 @@ pub(crate) fn simulate_into(ph: &Phases, time_s: &[f64], accel: &[f64], out: &mu
     if let Some(v) = vel.as_deref_mut() {
         v[0] = 0.0;
     }
+    let mut last_h = f64::NAN;
+    let mut inv_h = 0.0;
     for i in 0..time_s.len() - 1 {
         let h = time_s[i + 1] - time_s[i];
-        let u1 = (accel[i + 1] - accel[i]) / h;
+        if h != last_h {
+            last_h = h;
+            inv_h = 1.0 / h;
+        }
+        let u1 = (accel[i + 1] - accel[i]) * inv_h;
         st.step(h, accel[i], u1);
         out[i + 1] = -st.x;
         if let Some(v) = vel.as_deref_mut() {

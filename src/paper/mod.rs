@@ -1,0 +1,4 @@
+//! Reproduction of the seed paper (D'Aulerio, NADC): Table 1 tower statistics, Table 2 parameter sets,
+//! reconstructed pulses, turn detection and the comparison report.
+
+pub mod pulse;
