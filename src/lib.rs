@@ -9,6 +9,7 @@ pub mod fit;
 pub mod lumped;
 pub mod output;
 pub mod paper;
+pub mod plot;
 pub mod reduce;
 pub mod testdata;
 pub mod units;
