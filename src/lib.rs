@@ -4,6 +4,7 @@
 //! immutable models in SI -> mutable simulation state -> ordered stages per step -> recorded outputs.
 
 pub mod error;
+pub mod forces;
 pub mod units;
 
 pub use error::{Error, Result};

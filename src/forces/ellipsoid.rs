@@ -1,0 +1,265 @@
+//! Contact geometry of ATB contact ellipsoids: plane-ellipsoid (closed form, ATB `PLELP`) and
+//! ellipsoid-ellipsoid (support-function penetration depth, for segment pairs such as chin-chest).
+//!
+//! All positions and directions here are in one common frame, called "world" below (any inertial or
+//! seat-fixed frame works as long as every argument uses it). Lengths in m.
+//!
+//! ## Plane-ellipsoid (ATB `PLELP`, read in the ATB source)
+//! With `A = diag(a, b, c)` the semi-axes, `R` the ellipsoid's rotation (body to world) and `n_b = R^T n`
+//! the plane's outward normal in the body frame, the ellipsoid's extent along `-n` is
+//! `h = |A n_b| = sqrt(a^2 n1^2 + b^2 n2^2 + c^2 n3^2)` and its extreme point towards the plane is
+//! `x_deep = centre - R A^2 n_b / h`. With `s = n . (centre - plane point)` the signed height of the
+//! centre above the plane, the **penetration** is `d = h - s` (positive when the ellipsoid crosses the
+//! plane): the distance along the normal from the plane to the extreme point, as in `PLELP`
+//! (`PEN_DIST = BET - BTE`).
+//!
+//! **Point of force application**, as `PLELP` places it: on the segment from the centre to the
+//! extreme point, `x_f = centre + (1 - rho d / h) (x_deep - centre)`, with ATB's `rho` in `[0, 1]`
+//! (the fifth value of the contact's friction function, `TAB(MCF+4)`). `rho = 0` puts the force at
+//! the deepest point; `rho = 1` puts it where that line crosses the plane, which is the centroid of
+//! the plane's cross-section of the ellipsoid (centroids of parallel sections lie on the conjugate
+//! diameter through the extreme point). egress returns both the deepest point and `x_f`.
+//!
+//! **Finite planes**: ATB's "old" boundary check tests the point of force application against the
+//! plane's edges; egress does the same for a rectangle (corner and two perpendicular edges): no
+//! contact when `x_f`'s projection falls outside it. Edge and corner forces (ATB `PLEDG`) are not
+//! modelled.
+//!
+//! ## Ellipsoid-ellipsoid (egress's method, not ATB's `SEGSEG`)
+//! The Minkowski difference `K1 - K2` of two convex bodies has support function
+//! `h(n) = |M1 n| + |M2 n| - n . (c2 - c1)` with `M = A R^T`. The bodies overlap iff `h(n) >= 0` for
+//! every unit `n`, and the penetration depth (minimum translation distance) is `min_n h(n)`, reached
+//! along the contact normal. egress minimises `h` on the unit sphere by projected gradient descent
+//! with backtracking, starting from the centre line `n0 = (c2 - c1)/|c2 - c1|` (at most
+//! [`SEG_SEG_MAX_ITER`] iterations, no allocation). The centre-line start is already exact for two
+//! spheres and for a sphere on a principal axis of an ellipsoid; in general the result is a local
+//! minimum, i.e. the exact depth unless the ellipsoids are very elongated and deeply crossed.
+
+use nalgebra::{Matrix3, Unit, UnitQuaternion, Vector3};
+
+use crate::{Error, Result};
+
+/// Iteration cap of the ellipsoid-ellipsoid depth search.
+pub const SEG_SEG_MAX_ITER: usize = 50;
+
+/// A contact ellipsoid in the world frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ellipsoid {
+    /// Centre of the ellipsoid, world frame [m].
+    pub centre: Vector3<f64>,
+    /// Rotation from the ellipsoid's principal-axis frame to world.
+    pub rotation: UnitQuaternion<f64>,
+    /// Semi-axes `(a, b, c)` along the principal x, y, z axes [m], all positive.
+    pub semi_axes: Vector3<f64>,
+}
+
+impl Ellipsoid {
+    /// An ellipsoid; errors unless every semi-axis is finite and positive and the centre is finite.
+    pub fn new(centre: Vector3<f64>, rotation: UnitQuaternion<f64>, semi_axes: Vector3<f64>) -> Result<Self> {
+        if let Some(i) = semi_axes.iter().position(|s| !(s.is_finite() && *s > 0.0)) {
+            return Err(Error::invalid(
+                "ellipsoid",
+                format!("semi_axes[{i}]"),
+                format!("semi-axis {} m must be positive", semi_axes[i]),
+            ));
+        }
+        if !centre.iter().all(|v| v.is_finite()) {
+            return Err(Error::invalid("ellipsoid", "centre", "centre is not finite"));
+        }
+        Ok(Self { centre, rotation, semi_axes })
+    }
+
+    /// Extent of the ellipsoid along the world unit direction `u`, from the centre [m]:
+    /// `max over surface points x of u . (x - centre)`.
+    #[inline]
+    pub fn extent(&self, u: &Vector3<f64>) -> f64 {
+        self.rotation.inverse_transform_vector(u).component_mul(&self.semi_axes).norm()
+    }
+
+    /// Surface point furthest along the world unit direction `u` (support point), world frame [m].
+    #[inline]
+    pub fn support(&self, u: &Vector3<f64>) -> Vector3<f64> {
+        let ub = self.rotation.inverse_transform_vector(u);
+        let a2 = self.semi_axes.component_mul(&self.semi_axes);
+        let h = ub.component_mul(&self.semi_axes).norm();
+        self.centre + self.rotation.transform_vector(&(a2.component_mul(&ub) / h))
+    }
+
+    /// `M^T M = R A^2 R^T`, the world-frame quadratic form of the support function [m^2].
+    #[inline]
+    fn support_form(&self) -> Matrix3<f64> {
+        let r = self.rotation.to_rotation_matrix();
+        let a2 = self.semi_axes.component_mul(&self.semi_axes);
+        r.matrix() * Matrix3::from_diagonal(&a2) * r.matrix().transpose()
+    }
+}
+
+/// Finite rectangular extent of a [`Plane`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rectangle {
+    /// A corner of the rectangle, world frame [m]; lies on the plane.
+    pub corner: Vector3<f64>,
+    /// Unit direction of the first edge from `corner`, world frame.
+    pub u: Unit<Vector3<f64>>,
+    /// Length of the first edge [m].
+    pub u_len: f64,
+    /// Unit direction of the second edge from `corner`, perpendicular to `u`, world frame.
+    pub v: Unit<Vector3<f64>>,
+    /// Length of the second edge [m].
+    pub v_len: f64,
+}
+
+/// A contact plane: a point, an outward unit normal (pointing to the free side, where the occupant
+/// is) and an optional finite rectangular extent.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Plane {
+    /// A point on the plane, world frame [m].
+    pub point: Vector3<f64>,
+    /// Outward unit normal, world frame: the force on the ellipsoid acts along `+normal`.
+    pub normal: Unit<Vector3<f64>>,
+    /// `None` for an unbounded plane.
+    pub extent: Option<Rectangle>,
+}
+
+impl Plane {
+    /// An unbounded plane through `point` with outward normal `normal` (normalised here). Errors if
+    /// the normal is zero or not finite.
+    pub fn infinite(point: Vector3<f64>, normal: Vector3<f64>) -> Result<Self> {
+        let normal = Unit::try_new(normal, 1e-12)
+            .filter(|n| n.iter().all(|v| v.is_finite()))
+            .ok_or_else(|| Error::invalid("plane", "normal", "normal is zero or not finite"))?;
+        Ok(Self { point, normal, extent: None })
+    }
+
+    /// A rectangle with corner `p1`, edges `p1 -> p2` and `p1 -> p3` (perpendicular, within 1e-6
+    /// of a right angle) and outward normal `(p2 - p1) x (p3 - p1)` normalised (right-hand order of the
+    /// three points: egress's convention, which mirrors ATB's 3-point plane card D.2). Errors for
+    /// degenerate or non-perpendicular edges.
+    pub fn rectangle(p1: Vector3<f64>, p2: Vector3<f64>, p3: Vector3<f64>) -> Result<Self> {
+        let e1 = p2 - p1;
+        let e2 = p3 - p1;
+        let (u_len, v_len) = (e1.norm(), e2.norm());
+        if !(u_len > 0.0 && v_len > 0.0 && u_len.is_finite() && v_len.is_finite()) {
+            return Err(Error::invalid("plane", "points", "rectangle edges must have positive finite length"));
+        }
+        let (u, v) = (Unit::new_normalize(e1), Unit::new_normalize(e2));
+        if u.dot(&v).abs() > 1e-6 {
+            return Err(Error::invalid(
+                "plane",
+                "points",
+                format!("edges p1->p2 and p1->p3 are not perpendicular (cos = {:.3e})", u.dot(&v)),
+            ));
+        }
+        let normal = Unit::new_normalize(e1.cross(&e2));
+        Ok(Self { point: p1, normal, extent: Some(Rectangle { corner: p1, u, u_len, v, v_len }) })
+    }
+
+    /// Signed height of `x` above the plane along the outward normal [m] (negative below).
+    #[inline]
+    pub fn height(&self, x: &Vector3<f64>) -> f64 {
+        self.normal.dot(&(x - self.point))
+    }
+
+    /// Whether the projection of `x` onto the plane lies inside the plane's extent (always true for
+    /// an unbounded plane).
+    #[inline]
+    pub fn contains_projection(&self, x: &Vector3<f64>) -> bool {
+        match &self.extent {
+            None => true,
+            Some(r) => {
+                let rel = x - r.corner;
+                let (s, t) = (r.u.dot(&rel), r.v.dot(&rel));
+                (0.0..=r.u_len).contains(&s) && (0.0..=r.v_len).contains(&t)
+            }
+        }
+    }
+}
+
+/// Result of a contact-geometry query.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Penetration {
+    /// Penetration depth [m], positive (contacts are only reported when penetrating).
+    pub depth: f64,
+    /// Unit contact normal, world frame. Plane-ellipsoid: the plane's outward normal (force on the
+    /// ellipsoid along `+normal`). Ellipsoid-ellipsoid: from the first ellipsoid towards the second
+    /// (force on the second along `+normal`, on the first along `-normal`).
+    pub normal: Unit<Vector3<f64>>,
+    /// Deepest point, world frame [m]. Plane-ellipsoid: the ellipsoid's extreme point below the
+    /// plane. Ellipsoid-ellipsoid: midpoint of the two bodies' support points along the normal.
+    pub deepest: Vector3<f64>,
+    /// Point of force application, world frame [m]; see the module documentation.
+    pub point: Vector3<f64>,
+}
+
+/// Plane-ellipsoid penetration in closed form (ATB `PLELP`). `rho` in `[0, 1]` places the point of
+/// force application (0: deepest point, 1: centroid of the cross-section; values outside are
+/// clamped). Returns `None` when there is no penetration or when the point of force application falls
+/// outside a finite plane.
+#[inline]
+pub fn plane_ellipsoid(plane: &Plane, ell: &Ellipsoid, rho: f64) -> Option<Penetration> {
+    let n = plane.normal.into_inner();
+    let h = ell.extent(&n);
+    let depth = h - plane.height(&ell.centre);
+    if !(depth > 0.0) {
+        return None;
+    }
+    let deepest = ell.support(&-n);
+    let frac = 1.0 - rho.clamp(0.0, 1.0) * depth / h;
+    let point = ell.centre + frac * (deepest - ell.centre);
+    if !plane.contains_projection(&point) {
+        return None;
+    }
+    Some(Penetration { depth, normal: plane.normal, deepest, point })
+}
+
+/// Ellipsoid-ellipsoid penetration (support-function depth; see the module documentation). Returns
+/// `None` when the ellipsoids do not overlap. Coincident centres start the search along world x.
+pub fn ellipsoid_ellipsoid(e1: &Ellipsoid, e2: &Ellipsoid) -> Option<Penetration> {
+    let delta = e2.centre - e1.centre;
+    let (q1, q2) = (e1.support_form(), e2.support_form());
+    // h(n) and its Euclidean gradient.
+    let eval = |n: &Vector3<f64>| {
+        let (w1, w2) = (q1 * n, q2 * n);
+        let (s1, s2) = (n.dot(&w1).sqrt(), n.dot(&w2).sqrt());
+        (s1 + s2 - n.dot(&delta), w1 / s1 + w2 / s2 - delta)
+    };
+    let mut n = delta.try_normalize(1e-300).unwrap_or_else(Vector3::x);
+    let (mut f, mut g) = eval(&n);
+    // Step scale: the support function's curvature is of order (largest semi-axis)^2 / extent.
+    let scale = e1.semi_axes.max() + e2.semi_axes.max() + delta.norm();
+    let mut step = 1.0 / scale;
+    for _ in 0..SEG_SEG_MAX_ITER {
+        if f < 0.0 {
+            return None; // n is a separating axis
+        }
+        let gt = g - n * n.dot(&g);
+        let gt2 = gt.norm_squared();
+        if gt2.sqrt() < 1e-12 * scale {
+            break;
+        }
+        // Backtracking (Armijo) line search along the tangent, projected back onto the sphere.
+        let mut accepted = false;
+        for _ in 0..40 {
+            let cand = (n - step * gt).normalize();
+            let (fc, gc) = eval(&cand);
+            if fc <= f - 1e-4 * step * gt2 {
+                n = cand;
+                f = fc;
+                g = gc;
+                step *= 2.0;
+                accepted = true;
+                break;
+            }
+            step *= 0.5;
+        }
+        if !accepted {
+            break;
+        }
+    }
+    if !(f > 0.0) {
+        return None;
+    }
+    let (s1, s2) = (e1.support(&n), e2.support(&-n));
+    let mid = 0.5 * (s1 + s2);
+    Some(Penetration { depth: f, normal: Unit::new_unchecked(n), deepest: mid, point: mid })
+}

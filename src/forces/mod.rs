@@ -1,0 +1,17 @@
+//! Force elements of the ATB-style multibody occupant, as pure per-step functions.
+//!
+//! Everything is SI (m, N, N m, rad, s). The per-step functions take poses and velocities and return
+//! forces and torques to apply; none of them allocates. Stateful laws (contact and belt hysteresis)
+//! keep their history in a caller-owned [`contact::ContactState`].
+//!
+//! * [`function`]: ATB force-deflection functions (constant, polynomial, table).
+//! * [`ellipsoid`]: plane-ellipsoid and ellipsoid-ellipsoid penetration.
+//! * [`contact`]: loading/unloading (R, G) and rate-dependent contact laws, Coulomb friction.
+//! * [`joint`]: joint resistance torques (flexure, torsion, pin; stops, viscous, Coulomb).
+//! * [`belt`]: harness belts through routing points.
+
+pub mod belt;
+pub mod contact;
+pub mod ellipsoid;
+pub mod function;
+pub mod joint;
