@@ -5,7 +5,7 @@
 
 use egress::forces::belt::Belt;
 use egress::forces::contact::{ContactState, ForceLaw, Friction};
-use egress::forces::ellipsoid::{ellipsoid_ellipsoid, plane_ellipsoid, Ellipsoid, Plane};
+use egress::forces::ellipsoid::{ellipsoid_ellipsoid, ellipsoid_ellipsoid_from, plane_ellipsoid, Ellipsoid, Plane};
 use egress::forces::function::ForceFunction;
 use egress::forces::joint::{AngularSpring, JointDamping, JointKind, JointMotion, JointResistance};
 use egress::Error;
@@ -179,6 +179,9 @@ fn sphere_off_centre_on_flat_ellipsoid_finds_true_normal() {
     let p = ellipsoid_ellipsoid(&disk, &ball).unwrap();
     close(p.depth, expected, 1e-7);
     assert!(expected > 0.02 && expected < 0.05, "reference depth {expected}");
+    // Warm start from a nearby normal (last step's) reaches the same minimum.
+    let guess = Unit::new_normalize(p.normal.into_inner() + Vector3::new(0.05, 0.02, 0.0));
+    close(ellipsoid_ellipsoid_from(&disk, &ball, Some(guess)).unwrap().depth, p.depth, 1e-12);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -473,6 +476,10 @@ fn unphysical_parameters_are_errors_not_panics() {
     assert!(is_invalid(ForceLaw::hysteretic_fn(f(), None, r_table, ForceFunction::constant(0.0).unwrap())));
     let negative = ForceFunction::table(&[(0.0, 0.0), (1.0, -100.0)]).unwrap();
     assert!(is_invalid(ForceLaw::hysteretic(negative, 0.7, 0.0))); // negative stiffness
+    let falling = ForceFunction::polynomial([0.0, 100.0, 0.0, -1000.0, 0.0, 0.0], 0.0, 1.0).unwrap();
+    assert!(is_invalid(ForceLaw::rate_dependent(falling, None, None, None)));
+    let hybrid3_pelvis = ForceFunction::polynomial([-0.76, 35.10, 40.04, -12.49, 0.0, 0.0], 0.0, 1.96).unwrap();
+    assert!(ForceLaw::hysteretic(hybrid3_pelvis, 0.7, 0.0).is_ok()); // small negative constant tolerated
     assert!(is_invalid(ForceFunction::table(&[(0.0, 0.0), (0.0, 1.0)])));
     assert!(is_invalid(ForceFunction::table(&[(0.0, 0.0)])));
     assert!(is_invalid(ForceFunction::polynomial([0.0; 6], 1.0, 1.0)));
@@ -572,6 +579,11 @@ fn per_step_cost() {
     time("ellipsoid_ellipsoid (off-centre sphere on flat spheroid)", &mut |i| {
         let b = Ellipsoid::new(Vector3::new(0.9, 1e-9 * i as f64, 0.04), UnitQuaternion::identity(), Vector3::repeat(0.05)).unwrap();
         ellipsoid_ellipsoid(black_box(&disk), &b).map_or(0.0, |p| p.depth)
+    });
+    let normal = ellipsoid_ellipsoid(&disk, &Ellipsoid::new(Vector3::new(0.9, 0.0, 0.04), UnitQuaternion::identity(), Vector3::repeat(0.05)).unwrap()).unwrap().normal;
+    time("ellipsoid_ellipsoid_from (same, warm-started)", &mut |i| {
+        let b = Ellipsoid::new(Vector3::new(0.9, 1e-9 * i as f64, 0.04), UnitQuaternion::identity(), Vector3::repeat(0.05)).unwrap();
+        ellipsoid_ellipsoid_from(black_box(&disk), &b, Some(normal)).map_or(0.0, |p| p.depth)
     });
     let table = ForceFunction::table(&[(0.0, 0.0), (1.0, 470.0), (2.0, 890.0), (3.0, 1220.0), (4.0, 1470.0), (5.0, 1580.0)]).unwrap();
     let law = ForceLaw::hysteretic(table, 0.7, 0.1).unwrap();

@@ -92,16 +92,20 @@ fn check_range(f: &ForceFunction, field: &str, lo: f64, lo_open: bool, hi: f64, 
 }
 
 fn check_nonneg(f: &ForceFunction, field: &str) -> Result<()> {
-    let (vmin, _) = f.value_bounds();
-    // A polynomial's constant term may be slightly negative (e.g. Hybrid III flesh, -0.76 lb); only
-    // reject functions that are negative over a real part of their range: negative slope at 0 or
-    // a negative table/constant value.
-    let bad = match f {
-        ForceFunction::Polynomial { coeffs, .. } => vmin < 0.0 && coeffs[1] < 0.0,
-        _ => vmin < 0.0,
+    let (vmin, vmax) = f.value_bounds();
+    // Polynomial fits may dip slightly below zero near the origin (Hybrid III pelvis flesh has a
+    // constant term of -0.76 lbf against 128 lbf at its end); the force is clipped at 0, so tolerate
+    // dips of up to 5 % of the largest value. Tables and constants must not go negative at all.
+    let tolerance = match f {
+        ForceFunction::Polynomial { .. } => 0.05 * vmax.max(0.0),
+        _ => 0.0,
     };
-    if bad {
-        return Err(Error::invalid("contact law", field, format!("force-deflection function goes negative ({vmin})")));
+    if vmin < -tolerance {
+        return Err(Error::invalid(
+            "contact law",
+            field,
+            format!("force function goes negative ({vmin}; largest value {vmax}): negative stiffness"),
+        ));
     }
     Ok(())
 }

@@ -29,9 +29,10 @@
 //! The Minkowski difference `K1 - K2` of two convex bodies has support function
 //! `h(n) = |M1 n| + |M2 n| - n . (c2 - c1)` with `M = A R^T`. The bodies overlap iff `h(n) >= 0` for
 //! every unit `n`, and the penetration depth (minimum translation distance) is `min_n h(n)`, reached
-//! along the contact normal. egress minimises `h` on the unit sphere by projected gradient descent
-//! with backtracking, starting from the centre line `n0 = (c2 - c1)/|c2 - c1|` (at most
-//! [`SEG_SEG_MAX_ITER`] iterations, no allocation). The centre-line start is already exact for two
+//! along the contact normal. egress minimises `h` on the unit sphere by a Riemannian Newton method
+//! (steepest descent where the Hessian is not positive definite) with backtracking, starting from
+//! the centre line `n0 = (c2 - c1)/|c2 - c1|` or a caller's guess such as last step's normal (at
+//! most [`SEG_SEG_MAX_ITER`] iterations, no allocation). The centre-line start is already exact for two
 //! spheres and for a sphere on a principal axis of an ellipsoid; in general the result is a local
 //! minimum, i.e. the exact depth unless the ellipsoids are very elongated and deeply crossed.
 
@@ -215,42 +216,68 @@ pub fn plane_ellipsoid(plane: &Plane, ell: &Ellipsoid, rho: f64) -> Option<Penet
 /// Ellipsoid-ellipsoid penetration (support-function depth; see the module documentation). Returns
 /// `None` when the ellipsoids do not overlap. Coincident centres start the search along world x.
 pub fn ellipsoid_ellipsoid(e1: &Ellipsoid, e2: &Ellipsoid) -> Option<Penetration> {
+    ellipsoid_ellipsoid_from(e1, e2, None)
+}
+
+/// [`ellipsoid_ellipsoid`] with the search started from `guess` (e.g. last step's normal, from `e1`
+/// towards `e2`) instead of the centre line; the result does not depend on the guess except when
+/// the depth function has several local minima.
+pub fn ellipsoid_ellipsoid_from(e1: &Ellipsoid, e2: &Ellipsoid, guess: Option<Unit<Vector3<f64>>>) -> Option<Penetration> {
     let delta = e2.centre - e1.centre;
     let (q1, q2) = (e1.support_form(), e2.support_form());
-    // h(n) and its Euclidean gradient.
+    // h(n), its Euclidean gradient and Hessian.
     let eval = |n: &Vector3<f64>| {
         let (w1, w2) = (q1 * n, q2 * n);
         let (s1, s2) = (n.dot(&w1).sqrt(), n.dot(&w2).sqrt());
-        (s1 + s2 - n.dot(&delta), w1 / s1 + w2 / s2 - delta)
+        (s1 + s2 - n.dot(&delta), w1 / s1 + w2 / s2 - delta, (w1, s1, w2, s2))
     };
-    let mut n = delta.try_normalize(1e-300).unwrap_or_else(Vector3::x);
-    let (mut f, mut g) = eval(&n);
-    // Step scale: the support function's curvature is of order (largest semi-axis)^2 / extent.
+    let mut n = match guess {
+        Some(g) => g.into_inner(),
+        None => delta.try_normalize(1e-300).unwrap_or_else(Vector3::x),
+    };
+    let (mut f, mut g, mut parts) = eval(&n);
     let scale = e1.semi_axes.max() + e2.semi_axes.max() + delta.norm();
-    let mut step = 1.0 / scale;
     for _ in 0..SEG_SEG_MAX_ITER {
         if f < 0.0 {
             return None; // n is a separating axis
         }
-        let gt = g - n * n.dot(&g);
-        let gt2 = gt.norm_squared();
-        if gt2.sqrt() < 1e-12 * scale {
+        // Orthonormal tangent basis at n.
+        let pick = if n.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+        let t1 = n.cross(&pick).normalize();
+        let t2 = n.cross(&t1);
+        let gt = [t1.dot(&g), t2.dot(&g)];
+        let gnorm = (gt[0] * gt[0] + gt[1] * gt[1]).sqrt();
+        // Converged: the depth error is then of order gnorm^2 / curvature, far below 1e-15 m.
+        if gnorm < 1e-9 * scale {
             break;
         }
-        // Backtracking (Armijo) line search along the tangent, projected back onto the sphere.
+        // Riemannian Hessian on the sphere: P (d2h) P - (n . g) I.
+        let (w1, s1, w2, s2) = parts;
+        let hess = q1 / s1 - w1 * w1.transpose() / (s1 * s1 * s1) + q2 / s2 - w2 * w2.transpose() / (s2 * s2 * s2);
+        let ng = n.dot(&g);
+        let (h11, h12, h22) = (t1.dot(&(hess * t1)) - ng, t1.dot(&(hess * t2)), t2.dot(&(hess * t2)) - ng);
+        let det = h11 * h22 - h12 * h12;
+        // Newton step when the Hessian is positive definite, else steepest descent starting with a
+        // trial turn of 0.5 rad (the backtracking below shortens it).
+        let step = if h11 > 0.0 && det > 0.0 {
+            [-(h22 * gt[0] - h12 * gt[1]) / det, -(h11 * gt[1] - h12 * gt[0]) / det]
+        } else {
+            [-0.5 * gt[0] / gnorm, -0.5 * gt[1] / gnorm]
+        };
+        let slope = gt[0] * step[0] + gt[1] * step[1];
+        let dir = step[0] * t1 + step[1] * t2;
+        // Backtracking (Armijo) along the step, projected back onto the sphere.
+        let mut alpha = 1.0;
         let mut accepted = false;
-        for _ in 0..40 {
-            let cand = (n - step * gt).normalize();
-            let (fc, gc) = eval(&cand);
-            if fc <= f - 1e-4 * step * gt2 {
-                n = cand;
-                f = fc;
-                g = gc;
-                step *= 2.0;
+        for _ in 0..20 {
+            let cand = (n + alpha * dir).normalize();
+            let (fc, gc, pc) = eval(&cand);
+            if fc <= f + 1e-4 * alpha * slope {
+                (n, f, g, parts) = (cand, fc, gc, pc);
                 accepted = true;
                 break;
             }
-            step *= 0.5;
+            alpha *= 0.5;
         }
         if !accepted {
             break;
