@@ -269,6 +269,26 @@ fn partial_unload_and_reload_rejoins_loading_curve_at_dmax() {
 }
 
 #[test]
+fn reload_follows_atb_cubic_and_reversal_returns_r_times_reload_work() {
+    // F = k D, R = 0.8, G = 0. Unloading quadratic (hand): A1 = 2/Dm (3 R k Dm^2/2 / Dm - k Dm)
+    // = 0.4 k, A2 = 0.6 k / Dm. After unloading to 0, reloading follows the Hermite cubic from
+    // (0, 0, slope 0.4 k) to (Dm, k Dm, slope k): F / (k Dm) = 0.4 t + 1.2 t^2 - 0.6 t^3, t = D / Dm.
+    let (k, dm) = (1.0e5, 0.02);
+    let law = linear_law(k, 0.8, 0.0);
+    let mut st = loaded_to(&law, dm, 100);
+    close(law.step(&mut st, 0.5 * dm, 0.0), k * dm * (0.4 * 0.5 + 0.6 * 0.25), 1e-9); // on the quadratic
+    work_along(&law, &mut st, ramp(0.5 * dm, 0.0, 100));
+    let n = 20_000;
+    let w_reload = work_along(&law, &mut st, ramp(0.0, 0.5 * dm, n));
+    close(law.step(&mut st, 0.5 * dm, 0.0), k * dm * (0.2 + 0.3 - 0.075), 1e-9);
+    // Reload work to t = 0.5: k Dm^2 (0.4/8 + 1.2/24 - 0.6/64) = 0.090625 k Dm^2.
+    close(w_reload / (0.090625 * k * dm * dm), 1.0, 1e-6);
+    // Reversal at t = 0.5: the new unloading quadratic returns R times the area under the path.
+    let w_unload = -work_along(&law, &mut st, ramp(0.5 * dm, 0.0, n));
+    close(w_unload / (0.8 * 0.090625 * k * dm * dm), 1.0, 1e-6);
+}
+
+#[test]
 fn inertial_spike_acts_on_first_loading_only() {
     let f1 = ForceFunction::table(&[(0.0, 0.0), (1.0, 1.0e5)]).unwrap();
     let spike = ForceFunction::table(&[(0.0, 100.0), (0.01, 100.0)]).unwrap();

@@ -284,7 +284,7 @@ impl ContactState {
     fn set_quadratic(&mut self, top: f64, y_top: f64, area: f64) {
         self.top = top;
         let dx = top - self.dg;
-        if !(dx > 0.0) || y_top <= 0.0 {
+        if dx.is_nan() || dx <= 0.0 || y_top <= 0.0 {
             self.a1 = 0.0;
             self.a2 = 0.0;
             return;
@@ -346,7 +346,7 @@ impl Cubic {
     /// would have a negative minimum inside (ATB `DEF_NEW_CUBIC`).
     fn blend(x1: f64, y1: f64, y1p: f64, x2: f64, y2: f64, y2p: f64) -> Self {
         let dx = x2 - x1;
-        if !(dx > 0.0) {
+        if dx.is_nan() || dx <= 0.0 {
             return Self { x1, a: [y1, 0.0, 0.0, 0.0] };
         }
         let r13 = (y2 - y1 - y1p * dx) / (dx * dx);

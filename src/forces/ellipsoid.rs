@@ -201,7 +201,7 @@ pub fn plane_ellipsoid(plane: &Plane, ell: &Ellipsoid, rho: f64) -> Option<Penet
     let n = plane.normal.into_inner();
     let h = ell.extent(&n);
     let depth = h - plane.height(&ell.centre);
-    if !(depth > 0.0) {
+    if depth.is_nan() || depth <= 0.0 {
         return None;
     }
     let deepest = ell.support(&-n);
@@ -283,7 +283,7 @@ pub fn ellipsoid_ellipsoid_from(e1: &Ellipsoid, e2: &Ellipsoid, guess: Option<Un
             break;
         }
     }
-    if !(f > 0.0) {
+    if f.is_nan() || f <= 0.0 {
         return None;
     }
     let (s1, s2) = (e1.support(&n), e2.support(&-n));
