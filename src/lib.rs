@@ -6,6 +6,7 @@
 pub mod cfc;
 pub mod error;
 pub mod fit;
+pub mod forces;
 pub mod lumped;
 pub mod output;
 pub mod paper;
