@@ -81,8 +81,18 @@ fn find_col(src: &str, headers: &csv::StringRecord, name: &str, scale_of: fn(&st
     Ok(None)
 }
 
-/// Parse CSV text; `src` names the file in errors.
+/// Parse CSV text; `src` names the file in errors. A response column (`occupant_accel` or `cg_disp`)
+/// is required.
 pub fn parse_csv(src: &str, name: &str, text: &str) -> Result<TestRecord> {
+    parse(src, name, text, true)
+}
+
+/// Parse a pulse CSV: `time` and `seat_accel` are required, response columns optional.
+pub fn parse_pulse_csv(src: &str, name: &str, text: &str) -> Result<TestRecord> {
+    parse(src, name, text, false)
+}
+
+fn parse(src: &str, name: &str, text: &str, need_response: bool) -> Result<TestRecord> {
     if text.trim().is_empty() {
         return Err(Error::input(src, "empty file"));
     }
@@ -95,7 +105,7 @@ pub fn parse_csv(src: &str, name: &str, text: &str) -> Result<TestRecord> {
         .ok_or_else(|| Error::input_at(src, 1, "missing column `seat_accel[g]` (or `[m/s^2]`, `[ft/s^2]`)"))?;
     let occ = find_col(src, &headers, "occupant_accel", accel_scale, ACC)?;
     let disp = find_col(src, &headers, "cg_disp", disp_scale, "in, mm, m")?;
-    if occ.is_none() && disp.is_none() {
+    if need_response && occ.is_none() && disp.is_none() {
         return Err(Error::input_at(src, 1, "missing column: need `occupant_accel[g]` (raw pair) or `cg_disp[in]`"));
     }
     let mut t = Vec::new();
@@ -140,11 +150,20 @@ pub fn parse_csv(src: &str, name: &str, text: &str) -> Result<TestRecord> {
     })
 }
 
-/// Read a test CSV file.
+/// Read a test CSV file (a response column required).
 pub fn read_csv(path: &Path) -> Result<TestRecord> {
+    read(path, true)
+}
+
+/// Read a pulse CSV file (`time` and `seat_accel` required).
+pub fn read_pulse_csv(path: &Path) -> Result<TestRecord> {
+    read(path, false)
+}
+
+fn read(path: &Path, need_response: bool) -> Result<TestRecord> {
     let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
     let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-    parse_csv(&path.display().to_string(), &name, &text)
+    parse(&path.display().to_string(), &name, &text, need_response)
 }
 
 /// CSV text of a C.G. displacement record in the contract, SI columns
