@@ -5,5 +5,6 @@
 
 pub mod error;
 pub mod units;
+pub mod body;
 
 pub use error::{Error, Result};

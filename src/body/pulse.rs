@@ -1,0 +1,126 @@
+//! Prescribed seat motion: tabulated (ATB card C) or parametric catapult + rocket.
+
+use nalgebra::Vector3;
+
+/// Prescribed seat acceleration.
+#[derive(Debug, Clone)]
+pub enum Pulse {
+    /// A table, linear interpolation.
+    Table(TablePulse),
+    /// A parametric catapult + rocket pulse along the inertial vertical.
+    Parametric(ParametricPulse),
+}
+
+/// A tabulated seat acceleration in the seat frame.
+#[derive(Debug, Clone)]
+pub struct TablePulse {
+    /// Sample times [s], finite, strictly increasing.
+    pub t_s: Vec<f64>,
+    /// Linear acceleration of the seat-frame origin along the seat axes [m/s^2] (x forward, y right, z down:
+    /// an upward ejection has a negative z). Converted from the deck's deceleration in g by `a = -G d`.
+    pub accel_mps2: Vec<Vector3<f64>>,
+    /// Angular acceleration about the seat axes [rad/s^2], deck sign kept (not verified).
+    pub angular_accel_rad_s2: Vec<Vector3<f64>>,
+}
+
+impl TablePulse {
+    /// Linear acceleration [m/s^2] at `t_s`, linear between samples, held at the first/last sample outside.
+    pub fn accel_mps2(&self, t_s: f64) -> Vector3<f64> {
+        sample(&self.t_s, &self.accel_mps2, t_s)
+    }
+
+    /// Angular acceleration [rad/s^2] at `t_s`, interpolated as [`Self::accel_mps2`].
+    pub fn angular_accel_rad_s2(&self, t_s: f64) -> Vector3<f64> {
+        sample(&self.t_s, &self.angular_accel_rad_s2, t_s)
+    }
+}
+
+/// Parametric catapult + rocket acceleration, upward along the inertial vertical, in SI.
+/// Zero before `start_s`; linear rise to `peak_mps2` over `onset_s`; held `peak_hold_s`; linear fall to
+/// `sustain_mps2` over `transition_s`; held until `thrust_end_s`; linear fall to zero over `tail_s`; zero after.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParametricPulse {
+    /// Ignition [s].
+    pub start_s: f64,
+    /// Rise time [s].
+    pub onset_s: f64,
+    /// Peak acceleration [m/s^2], > 0.
+    pub peak_mps2: f64,
+    /// Time at the peak [s].
+    pub peak_hold_s: f64,
+    /// Fall time from the peak to the sustain level [s].
+    pub transition_s: f64,
+    /// Sustained acceleration [m/s^2], >= 0.
+    pub sustain_mps2: f64,
+    /// End of thrust [s], >= start + onset + hold + transition.
+    pub thrust_end_s: f64,
+    /// Fall time to zero after thrust end [s].
+    pub tail_s: f64,
+}
+
+impl ParametricPulse {
+    /// Corner points (t [s], a [m/s^2]) of the piecewise-linear shape.
+    pub fn corners(&self) -> [(f64, f64); 6] {
+        let t1 = self.start_s + self.onset_s;
+        let t2 = t1 + self.peak_hold_s;
+        let t3 = t2 + self.transition_s;
+        [
+            (self.start_s, 0.0),
+            (t1, self.peak_mps2),
+            (t2, self.peak_mps2),
+            (t3, self.sustain_mps2),
+            (self.thrust_end_s, self.sustain_mps2),
+            (self.thrust_end_s + self.tail_s, 0.0),
+        ]
+    }
+
+    /// Upward acceleration [m/s^2] at `t_s`.
+    pub fn accel_mps2(&self, t_s: f64) -> f64 {
+        let c = self.corners();
+        if t_s <= c[0].0 || t_s >= c[5].0 {
+            return 0.0;
+        }
+        interpolate(&c, t_s)
+    }
+
+    /// Total velocity change [m/s] (exact integral of the shape); the maximum seat velocity from rest.
+    pub fn delta_v_mps(&self) -> f64 {
+        self.corners().windows(2).map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0)).sum()
+    }
+}
+
+/// Index `i` and weight `w` such that `x` lies between `xs[i]` and `xs[i + 1]` at fraction `w`;
+/// clamped to the ends. `xs` must be non-decreasing and non-empty.
+fn bracket(xs: &[f64], x: f64) -> (usize, f64) {
+    let n = xs.len();
+    if n < 2 || x <= xs[0] {
+        return (0, 0.0);
+    }
+    if x >= xs[n - 1] {
+        return (n - 2, 1.0);
+    }
+    let i = xs.partition_point(|&v| v <= x).saturating_sub(1).min(n - 2);
+    let dx = xs[i + 1] - xs[i];
+    (i, if dx > 0.0 { (x - xs[i]) / dx } else { 0.0 })
+}
+
+fn sample(ts: &[f64], vs: &[Vector3<f64>], t: f64) -> Vector3<f64> {
+    if vs.len() < 2 {
+        return vs.first().copied().unwrap_or_else(Vector3::zeros);
+    }
+    let (i, w) = bracket(ts, t);
+    vs[i] * (1.0 - w) + vs[i + 1] * w
+}
+
+/// Linear interpolation in `(x, y)` points (x non-decreasing), held at the end values outside.
+pub fn interpolate(points: &[(f64, f64)], x: f64) -> f64 {
+    match points {
+        [] => 0.0,
+        [(_, y)] => *y,
+        _ => {
+            let xs: Vec<f64> = points.iter().map(|p| p.0).collect();
+            let (i, w) = bracket(&xs, x);
+            points[i].1 * (1.0 - w) + points[i + 1].1 * w
+        }
+    }
+}
