@@ -423,3 +423,26 @@ fn belt_point_on_an_unknown_segment_is_rejected() {
     let e = load_seat_str("bad-seat.ron", &bad).unwrap_err();
     assert!(field_of(&e).starts_with("harness.belts[0].points["), "{e}");
 }
+
+#[test]
+fn seat_naming_a_segment_the_occupant_lacks_is_rejected() {
+    // The two-link test occupant has LT and CT only; the ACES II harness runs over UT.
+    let o = load_occupant_str("two", &two(0.0)).unwrap();
+    let e = EjectionConfig::new(o, builtin_seat("aces2").unwrap()).unwrap_err();
+    assert!(matches!(e, Error::Invalid { .. }) && e.to_string().contains("does not have"), "{e}");
+}
+
+#[test]
+fn zero_ellipsoid_semi_axis_is_rejected() {
+    let bad = two(0.0).replacen("semi_axes_m: (0.1, 0.1, 0.1)", "semi_axes_m: (0.1, 0.0, 0.1)", 1);
+    assert_occupant_invalid(&bad, "segments[0].ellipsoid.semi_axes_m", "> 0");
+}
+
+#[test]
+fn collinear_plane_points_are_rejected() {
+    let text = include_str!("../seats/tower.ron");
+    let bad = text.replacen("(17.98, 8.0, 2.207)", "(0.0, 4.0, 0.0)", 1);
+    assert!(bad != text, "the point to break exists");
+    let e = load_seat_str("bad-seat.ron", &bad).unwrap_err();
+    assert_eq!(field_of(&e), "planes[0].points_in", "{e}");
+}
