@@ -324,6 +324,15 @@ fn field_of(e: &Error) -> String {
     }
 }
 
+/// Editing `from` into `to` in the built-in seat file `original` must make validation fail at a field starting
+/// with `field`.
+fn assert_seat_edit_invalid(original: &str, from: &str, to: &str, field: &str) {
+    let bad = original.replacen(from, to, 1);
+    assert!(bad != original, "`{from}` is in the file");
+    let e = load_seat_str("bad-seat.ron", &bad).unwrap_err();
+    assert!(field_of(&e).starts_with(field), "{e}");
+}
+
 /// The occupant `text` must fail validation at `field` with a message containing `needle`.
 fn assert_occupant_invalid(text: &str, field: &str, needle: &str) {
     let e = load_occupant_str("bad.ron", text).unwrap_err();
@@ -400,28 +409,21 @@ fn segment_without_a_joint_is_rejected() {
 #[test]
 fn non_increasing_pulse_table_is_rejected() {
     let text = include_str!("../seats/aces2.ron");
-    let bad = text.replacen("(0.02, 0.77999997,", "(0.01, 0.77999997,", 1);
-    assert!(bad != text, "the row to break exists");
-    let e = load_seat_str("bad-seat.ron", &bad).unwrap_err();
-    assert_eq!(field_of(&e), "pulse.rows_s_g_deg_s2[2]");
-    assert!(e.to_string().contains("increase"), "{e}");
+    assert_seat_edit_invalid(text, "(0.02, 0.77999997,", "(0.01, 0.77999997,", "pulse.rows_s_g_deg_s2[2]");
+    let e = load_seat_str("bad-seat.ron", &text.replacen("(0.02, 0.77999997,", "(0.01, 0.77999997,", 1)).unwrap_err();
+    assert!(e.to_string().contains("increase strictly"), "{e}");
 }
 
 #[test]
 fn seat_contact_naming_a_missing_function_is_rejected() {
     let text = include_str!("../seats/tower.ron");
-    let bad = text.replacen("law: Classic(force: 1,", "law: Classic(force: 99,", 1);
-    let e = load_seat_str("bad-seat.ron", &bad).unwrap_err();
-    assert_eq!(field_of(&e), "plane_contacts[0].law.force");
+    assert_seat_edit_invalid(text, "law: Classic(force: 1,", "law: Classic(force: 99,", "plane_contacts[0].law.force");
 }
 
 #[test]
 fn belt_point_on_an_unknown_segment_is_rejected() {
     let text = include_str!("../seats/tower.ron");
-    let bad = text.replacen("(segment: \"LT\", fixed: false", "(segment: \"PELVIS\", fixed: false", 1);
-    assert!(bad != text, "the point to break exists");
-    let e = load_seat_str("bad-seat.ron", &bad).unwrap_err();
-    assert!(field_of(&e).starts_with("harness.belts[0].points["), "{e}");
+    assert_seat_edit_invalid(text, "(segment: \"LT\", fixed: false", "(segment: \"PELVIS\", fixed: false", "harness.belts[0].points[");
 }
 
 #[test]
@@ -441,8 +443,5 @@ fn zero_ellipsoid_semi_axis_is_rejected() {
 #[test]
 fn collinear_plane_points_are_rejected() {
     let text = include_str!("../seats/tower.ron");
-    let bad = text.replacen("(17.98, 8.0, 2.207)", "(0.0, 4.0, 0.0)", 1);
-    assert!(bad != text, "the point to break exists");
-    let e = load_seat_str("bad-seat.ron", &bad).unwrap_err();
-    assert_eq!(field_of(&e), "planes[0].points_in", "{e}");
+    assert_seat_edit_invalid(text, "(17.98, 8.0, 2.207)", "(0.0, 4.0, 0.0)", "planes[0].points_in");
 }
