@@ -445,3 +445,11 @@ fn collinear_plane_points_are_rejected() {
     let text = include_str!("../seats/tower.ron");
     assert_seat_edit_invalid(text, "(17.98, 8.0, 2.207)", "(0.0, 4.0, 0.0)", "planes[0].points_in");
 }
+
+#[test]
+fn contact_ellipsoid_of_another_segment_is_rejected() {
+    // Ellipsoid 20 is the deck's second CT ellipsoid (card D.5 line 360); giving it to LT is an error.
+    let text = include_str!("../seats/aces2.ron");
+    let from = "(segment_a: \"CT\", ellipsoid_a: Some(20),";
+    assert_seat_edit_invalid(text, from, "(segment_a: \"LT\", ellipsoid_a: Some(20),", "segment_contacts[");
+}

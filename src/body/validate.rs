@@ -654,9 +654,14 @@ pub fn seat(file: &str, spec: &SeatSpec) -> Result<Seat> {
             ellipsoid: ellipsoid(&ctx, &path, &shape, orientation)?,
         });
     }
-    let ellipsoid_ref = |field: String, id: Option<u32>| -> Result<Option<usize>> {
-        id.map(|id| ellipsoid_ids.get(&id).copied().ok_or_else(|| ctx.err(field, format!("no extra ellipsoid with id {id}"))))
-            .transpose()
+    // An extra ellipsoid named by a contact must exist and belong to the contacting segment.
+    let ellipsoid_ref = |field: String, id: Option<u32>, segment: &str| -> Result<Option<usize>> {
+        let Some(id) = id else { return Ok(None) };
+        let k = *ellipsoid_ids.get(&id).ok_or_else(|| ctx.err(&field, format!("no extra ellipsoid with id {id}")))?;
+        if extra_ellipsoids[k].segment != segment {
+            return Err(ctx.err(field, format!("ellipsoid {id} belongs to `{}`, not `{segment}`", extra_ellipsoids[k].segment)));
+        }
+        Ok(Some(k))
     };
 
     let functions = spec.functions.iter().enumerate().map(|(i, f)| function(&ctx, i, f)).collect::<Result<Vec<_>>>()?;
@@ -674,7 +679,7 @@ pub fn seat(file: &str, spec: &SeatSpec) -> Result<Seat> {
         plane_contacts.push(PlaneContact {
             plane: *plane_ids.get(&c.plane).ok_or_else(|| ctx.err(format!("{path}plane"), format!("no plane with id {}", c.plane)))?,
             segment: seat_segment(&ctx, &format!("{path}segment"), &c.segment, seat_name)?,
-            ellipsoid: ellipsoid_ref(format!("{path}ellipsoid"), c.ellipsoid)?,
+            ellipsoid: ellipsoid_ref(format!("{path}ellipsoid"), c.ellipsoid, &c.segment)?,
             law: funcs.law(&path, &c.law)?,
             friction: funcs.opt(&format!("{path}friction"), c.friction)?,
             edge_test: c.edge_test,
@@ -685,9 +690,9 @@ pub fn seat(file: &str, spec: &SeatSpec) -> Result<Seat> {
         let path = format!("segment_contacts[{i}].");
         segment_contacts.push(SegmentContact {
             segment_a: seat_segment(&ctx, &format!("{path}segment_a"), &c.segment_a, seat_name)?,
-            ellipsoid_a: ellipsoid_ref(format!("{path}ellipsoid_a"), c.ellipsoid_a)?,
+            ellipsoid_a: ellipsoid_ref(format!("{path}ellipsoid_a"), c.ellipsoid_a, &c.segment_a)?,
             segment_b: seat_segment(&ctx, &format!("{path}segment_b"), &c.segment_b, seat_name)?,
-            ellipsoid_b: ellipsoid_ref(format!("{path}ellipsoid_b"), c.ellipsoid_b)?,
+            ellipsoid_b: ellipsoid_ref(format!("{path}ellipsoid_b"), c.ellipsoid_b, &c.segment_b)?,
             law: funcs.law(&path, &c.law)?,
             friction: funcs.opt(&format!("{path}friction"), c.friction)?,
         });
