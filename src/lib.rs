@@ -14,5 +14,6 @@ pub mod plot;
 pub mod reduce;
 pub mod testdata;
 pub mod units;
+pub mod body;
 
 pub use error::{Error, Result};
