@@ -3,7 +3,9 @@
 //! See `ARCHITECTURE.md` for the layout: input specs (serde, mirroring RON/CSV files) -> validated
 //! immutable models in SI -> mutable simulation state -> ordered stages per step -> recorded outputs.
 
+pub mod body;
 pub mod cfc;
+pub mod commands;
 pub mod error;
 pub mod fit;
 pub mod forces;
@@ -12,8 +14,8 @@ pub mod output;
 pub mod paper;
 pub mod plot;
 pub mod reduce;
+pub mod ron_io;
 pub mod testdata;
 pub mod units;
-pub mod body;
 
 pub use error::{Error, Result};

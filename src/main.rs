@@ -1,1 +1,42 @@
-fn main() {}
+//! `egress` command line: a thin clap dispatcher over the library's commands.
+
+use clap::{Parser, Subcommand};
+use egress::commands::{dri_cmd, fit_cmd, lumped_cmd, paper_cmd, reduce_cmd};
+
+/// egress: what an ejection seat does to the person in it.
+#[derive(Parser, Debug)]
+#[command(version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Reproduce the seed paper: Table 1 tower tests vs the Table 2 bilinear model (the default job).
+    Paper(paper_cmd::PaperArgs),
+    /// Simulate a lumped parameter file on a seat pulse.
+    Lumped(lumped_cmd::LumpedArgs),
+    /// Reduce a seat/occupant accelerometer pair to C.G. displacement.
+    Reduce(reduce_cmd::ReduceArgs),
+    /// Fit the linear or bilinear lumped model to one test or a campaign.
+    Fit(fit_cmd::FitArgs),
+    /// Dynamic Response Index of a seat pulse.
+    Dri(dri_cmd::DriArgs),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Paper(a) => paper_cmd::run(a),
+        Command::Lumped(a) => lumped_cmd::run(a),
+        Command::Reduce(a) => reduce_cmd::run(a),
+        Command::Fit(a) => fit_cmd::run(a),
+        Command::Dri(a) => dri_cmd::run(a),
+    };
+    if let Err(e) = result {
+        let msg = e.to_string().replace('\n', " ");
+        eprintln!("egress: {msg}");
+        std::process::exit(e.exit_code());
+    }
+}

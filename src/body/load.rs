@@ -2,8 +2,6 @@
 
 use std::path::Path;
 
-use ron::extensions::Extensions;
-use serde::de::DeserializeOwned;
 
 use super::model::{Occupant, Seat};
 use super::validate;
@@ -31,13 +29,7 @@ fn builtin_seat_text(name: &str) -> Option<&'static str> {
     })
 }
 
-/// Parses RON text; syntax errors and unknown fields become [`Error::Input`] with file, line and column.
-fn parse<T: DeserializeOwned>(name: &str, text: &str) -> Result<T> {
-    ron::Options::default()
-        .with_default_extension(Extensions::IMPLICIT_SOME)
-        .from_str(text)
-        .map_err(|e| Error::ron(Path::new(name), &e))
-}
+use crate::ron_io::parse_ron as parse;
 
 fn read(path: &Path) -> Result<String> {
     std::fs::read_to_string(path).map_err(|e| Error::io(path, e))

@@ -190,7 +190,7 @@ impl LumpedModel {
 
     /// Parse and validate RON text; `src` names the file in errors (with line and column).
     pub fn from_ron_str(src: &str, text: &str) -> Result<Self> {
-        let spec: LumpedSpec = ron::from_str(text).map_err(|e| Error::ron(Path::new(src), &e))?;
+        let spec: LumpedSpec = crate::ron_io::parse_ron(src, text)?;
         LumpedModel::from_spec(src, &spec)
     }
 

@@ -1,7 +1,7 @@
 //! The "turns" of a C.G. displacement curve as the paper reads them (Figure 1): the first turn is where
 //! the C.G.'s initial travel toward the seat pan stops (first local minimum of `cg_disp`); the second turn
-//! is where the final return begins: the last local minimum before the curve recovers half of the
-//! first-turn displacement. Both are operational definitions of a visual reading, documented in
+//! is where the final return begins: the last local minimum before the curve's last upward crossing of a
+//! quarter of the first-turn displacement (a rebound that dips back below that level is not the return). Both are operational definitions of a visual reading, documented in
 //! `validation/paper/README.md`.
 
 /// A turn: time [s] and C.G. displacement [m] (negative toward the pan).
@@ -19,7 +19,8 @@ pub fn turns(t: &[f64], d: &[f64]) -> (Option<Turn>, Option<Turn>) {
     let n = d.len();
     let Some(i1) = (1..n.saturating_sub(1)).find(|&i| is_min(i)) else { return (None, None) };
     let first = Turn { t_s: t[i1], d_m: d[i1] };
-    let ret = (i1..n).find(|&i| d[i] > 0.5 * d[i1]);
+    let level = 0.25 * d[i1];
+    let ret = (i1 + 1..n).rev().find(|&i| d[i] > level && d[i - 1] <= level);
     let Some(ir) = ret else { return (Some(first), None) };
     let i2 = (i1..ir).rev().find(|&i| i >= 1 && is_min(i)).unwrap_or(i1);
     (Some(first), Some(Turn { t_s: t[i2], d_m: d[i2] }))

@@ -1,0 +1,9 @@
+//! CLI commands as library functions: each file holds one command's clap arguments and its `run`.
+//! The binary (`src/main.rs`) only parses and dispatches.
+
+pub mod dri_cmd;
+pub mod fit_cmd;
+pub mod lumped_cmd;
+pub mod paper_cmd;
+pub mod pulse_input;
+pub mod reduce_cmd;
