@@ -26,7 +26,17 @@ enum Command {
 }
 
 fn main() {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) if !e.use_stderr() => e.exit(), // --help, --version
+        Err(e) => {
+            // one line: clap's first line without its "error: " prefix
+            let text = e.to_string();
+            let first = text.lines().next().unwrap_or("usage error").trim_start_matches("error: ");
+            eprintln!("egress: {first} (see `egress --help`)");
+            std::process::exit(2);
+        }
+    };
     let result = match &cli.command {
         Command::Paper(a) => paper_cmd::run(a),
         Command::Lumped(a) => lumped_cmd::run(a),

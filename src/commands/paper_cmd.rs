@@ -14,11 +14,14 @@ pub struct PaperArgs {
     /// Output folder (tables, JSON, curves, plots).
     #[arg(long, default_value = "out/paper")]
     pub out: PathBuf,
+    /// Do not write the per-test model curves (CSV contract files under `curves/`).
+    #[arg(long)]
+    pub no_curves: bool,
 }
 
 /// Run the command.
 pub fn run(a: &PaperArgs) -> Result<()> {
-    let rep = reproduce(Some(&a.out))?;
+    let rep = reproduce(Some(&a.out), !a.no_curves)?;
     println!("Seed paper reproduction: Table 1 tower tests vs the bilinear model with Table 2 dummy parameters");
     println!("{:<6} {:<12} {:>4} | {:>7} {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} {:>7}", "test", "params", "T2", "t1 tab", "t1 mod", "d1 tab", "d1 mod", "t2 tab", "t2 mod", "d2 tab", "d2 mod");
     let f = |v: Option<f64>, s: f64| v.map_or("-".to_string(), |x| format!("{:.3}", x / s));

@@ -14,7 +14,7 @@ pub struct PulseArgs {
     pub pulse: Option<PathBuf>,
     /// Tower pulse from Table 1 statistics: peak [g], max velocity [ft/s], time of max velocity [s],
     /// thrust end [s], e.g. `15.5,45.5,0.170,0.169`.
-    #[arg(long, value_name = "PEAK_G,VMAX_FTPS,T_VMAX_S,T_END_S", value_delimiter = ',', num_args = 4)]
+    #[arg(long, value_name = "PEAK_G,VMAX_FTPS,T_VMAX_S,T_END_S", value_delimiter = ',', allow_hyphen_values = true)]
     pub tower: Option<Vec<f64>>,
     /// Sample interval for a tower pulse [s].
     #[arg(long, default_value_t = 1e-4)]
@@ -33,6 +33,9 @@ impl PulseArgs {
             return Ok((r.name, r.time_s[i0..].to_vec(), r.seat_accel_mps2[i0..].to_vec()));
         }
         if let Some(v) = &self.tower {
+            if v.len() != 4 {
+                return Err(Error::input("--tower", format!("needs 4 comma-separated numbers (peak g, max velocity ft/s, its time s, thrust end s), got {}", v.len())));
+            }
             if !(self.dt.is_finite() && self.dt > 0.0) {
                 return Err(Error::input("--dt", format!("must be > 0, got {}", self.dt)));
             }

@@ -216,9 +216,9 @@ fn markdown(rep: &Reproduction) -> String {
     s
 }
 
-/// Run the reproduction; when `out_dir` is given, write the tables (CSV, Markdown, JSON), the model
-/// curves (CSV contract) and the plots there.
-pub fn run(out_dir: Option<&Path>) -> Result<Reproduction> {
+/// Run the reproduction; when `out_dir` is given, write the tables (CSV, Markdown, JSON), the plots and,
+/// with `write_curves`, the model curves (CSV contract, readable by `egress fit`) there.
+pub fn run(out_dir: Option<&Path>, write_curves: bool) -> Result<Reproduction> {
     let rows = table1()?;
     let cases = table2()?;
     let dummies: Vec<&Table2Case> = cases.iter().filter(|c| !c.human).collect();
@@ -271,12 +271,12 @@ pub fn run(out_dir: Option<&Path>) -> Result<Reproduction> {
     }
     let rep = Reproduction { rows: results, shapes, summary };
     if let Some(dir) = out_dir {
-        write_outputs(dir, &rep, &curves, pulse_lines, shape_lines)?;
+        write_outputs(dir, &rep, &curves, write_curves, pulse_lines, shape_lines)?;
     }
     Ok(rep)
 }
 
-fn write_outputs(dir: &Path, rep: &Reproduction, curves: &[(String, Vec<f64>, Vec<f64>, Vec<f64>)], pulse_lines: Vec<Line>, shape_lines: Vec<Line>) -> Result<()> {
+fn write_outputs(dir: &Path, rep: &Reproduction, curves: &[(String, Vec<f64>, Vec<f64>, Vec<f64>)], write_curves: bool, pulse_lines: Vec<Line>, shape_lines: Vec<Line>) -> Result<()> {
     write_json(&dir.join("reproduction.json"), rep)?;
     write_atomic(&dir.join("table1_comparison.md"), markdown(rep).as_bytes())?;
     let mut csv = String::from("test,params,matched,t_first_table[s],t_first_model[s],d_first_table[in],d_first_model[in],t_second_table[s],t_second_model[s],d_second_table[in],d_second_model[in],sustain[g],dri\n");
@@ -299,7 +299,7 @@ fn write_outputs(dir: &Path, rep: &Reproduction, curves: &[(String, Vec<f64>, Ve
         ));
     }
     write_atomic(&dir.join("table1_comparison.csv"), csv.as_bytes())?;
-    for (name, t, a, d) in curves {
+    for (name, t, a, d) in curves.iter().filter(|_| write_curves) {
         write_atomic(&dir.join("curves").join(format!("{name}.csv")), cg_csv(t, a, d, &[]).as_bytes())?;
     }
     draw(

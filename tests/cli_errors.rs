@@ -1,0 +1,102 @@
+//! Acceptance (issue 2, item 6): bad input gets a one-line error naming the file, line or field, and
+//! exit code 2; none panics.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn dir() -> PathBuf {
+    let d = std::env::temp_dir().join(format!("egress-cli-errors-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn write(name: &str, text: &str) -> PathBuf {
+    let p = dir().join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// Run egress; assert exit code 2 and a single stderr line containing every `needles` entry.
+fn expect_bad(args: &[&str], needles: &[&str]) {
+    let out = Command::new(env!("CARGO_BIN_EXE_egress")).args(args).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "args {args:?}: stderr {err}");
+    assert!(!err.contains("panicked"), "panic: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "one line expected: {err}");
+    for n in needles {
+        assert!(err.contains(n), "stderr `{err}` lacks `{n}`");
+    }
+}
+
+const GOOD_ROWS: &str = "0,0,0\n0.001,1,-0.0001\n0.002,2,-0.0004\n0.003,3,-0.0009\n";
+
+#[test]
+fn empty_file() {
+    let p = write("empty.csv", "");
+    expect_bad(&["fit", p.to_str().unwrap(), "--weight-lb", "145"], &["empty.csv", "empty file"]);
+}
+
+#[test]
+fn missing_column() {
+    let p = write("nocol.csv", &format!("time[s],cg_disp[in],other[x]\n{GOOD_ROWS}"));
+    expect_bad(&["fit", p.to_str().unwrap(), "--weight-lb", "145"], &["nocol.csv:1", "seat_accel"]);
+}
+
+#[test]
+fn unknown_unit() {
+    let p = write("unit.csv", &format!("time[s],seat_accel[furlong/s^2],cg_disp[in]\n{GOOD_ROWS}"));
+    expect_bad(&["fit", p.to_str().unwrap(), "--weight-lb", "145"], &["unit.csv:1", "unknown unit", "furlong"]);
+}
+
+#[test]
+fn nan_value() {
+    let p = write("nan.csv", "time[s],seat_accel[g],cg_disp[in]\n0,0,0\n0.001,NaN,0\n0.002,1,0\n");
+    expect_bad(&["fit", p.to_str().unwrap(), "--weight-lb", "145"], &["nan.csv:3", "seat_accel"]);
+}
+
+#[test]
+fn time_not_increasing() {
+    let p = write("time.csv", "time[ms],seat_accel[g],cg_disp[in]\n0,0,0\n1,1,0\n1,2,0\n");
+    expect_bad(&["fit", p.to_str().unwrap(), "--weight-lb", "145"], &["time.csv:4", "strictly increase"]);
+}
+
+#[test]
+fn negative_weight() {
+    let p = write("ok.csv", &format!("time[s],seat_accel[g],cg_disp[in]\n{GOOD_ROWS}"));
+    expect_bad(&["fit", p.to_str().unwrap(), "--weight-lb=-145"], &["--weight-lb", "> 0"]);
+}
+
+#[test]
+fn negative_stiffness() {
+    let p = write("negk.ron", "(weight_lb: 145, spring: Linear(k_lb_per_in: -1500), damping_ratio: 0.3)");
+    expect_bad(&["lumped", p.to_str().unwrap(), "--tower", "15.5,45.5,0.170,0.169"], &["negk.ron", "spring.k_lb_per_in", "> 0"]);
+}
+
+#[test]
+fn malformed_parameter_file() {
+    let p = write("bad.ron", "(\n  weight_lb: 145,\n  spring: Linear(k_lb_per_in: 1500\n  damping_ratio: 0.3,\n)");
+    expect_bad(&["lumped", p.to_str().unwrap(), "--tower", "15.5,45.5,0.170,0.169"], &["bad.ron:4:"]);
+}
+
+#[test]
+fn unknown_field() {
+    let p = write("field.ron", "(\n  weight_lb: 145,\n  spring: Linear(k_lb_per_in: 1500),\n  damping_ratio: 0.3,\n  dampnig: RatioEachPhase,\n)");
+    expect_bad(&["lumped", p.to_str().unwrap(), "--tower", "15.5,45.5,0.170,0.169"], &["field.ron:5:", "dampnig"]);
+}
+
+#[test]
+fn missing_file_and_bad_flag() {
+    expect_bad(&["fit", "/nonexistent/x.csv", "--weight-lb", "145"], &["/nonexistent/x.csv"]);
+    let p = write("ok2.csv", &format!("time[s],seat_accel[g],occupant_accel[g]\n{GOOD_ROWS}"));
+    expect_bad(&["fit", p.to_str().unwrap(), "--weight-lb", "145", "--cfc", "90"], &["--cfc", "90"]);
+}
+
+#[test]
+fn good_input_succeeds() {
+    // the same machinery accepts valid input: a Table 2 file on a tower pulse
+    let out = Command::new(env!("CARGO_BIN_EXE_egress"))
+        .args(["lumped", concat!(env!("CARGO_MANIFEST_DIR"), "/validation/paper/table2/tower-145lb-bilinear.ron"), "--tower", "15.5,45.5,0.170,0.169"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+}
