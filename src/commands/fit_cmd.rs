@@ -153,7 +153,7 @@ pub fn run(a: &FitArgs) -> Result<()> {
     if let Some(p) = &a.params_out {
         let names: Vec<String> = series.iter().map(|s| s.name.clone()).collect();
         let spec = rep.fitted.to_spec(&format!("egress {} fit", rep.model.name()), &format!("egress fit of {}", names.join(", ")));
-        let text = ron::ser::to_string_pretty(&spec, ron::ser::PrettyConfig::default()).map_err(|e| Error::Numerical(e.to_string()))?;
+        let text = ron::ser::to_string_pretty(&spec, ron::ser::PrettyConfig::default().extensions(ron::extensions::Extensions::IMPLICIT_SOME)).map_err(|e| Error::Numerical(e.to_string()))?;
         write_atomic(p, text.as_bytes())?;
     }
     if let Some(dir) = &a.curves {

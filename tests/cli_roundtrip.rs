@@ -1,0 +1,48 @@
+//! End to end through the CLI: `egress paper` writes model curves in the CSV contract, `egress fit`
+//! reads them back and recovers the Table 2 parameters that generated them (noise-free: to 1e-6), its
+//! `--params-out` file runs in `egress lumped`, and `--json` carries the contract's fields.
+
+use std::process::Command;
+
+fn egress(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_egress")).args(args).output().unwrap();
+    assert!(out.status.success(), "egress {args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout).unwrap()
+}
+
+#[test]
+fn paper_curves_fit_back_to_table2() {
+    let dir = std::env::temp_dir().join(format!("egress-roundtrip-{}", std::process::id()));
+    let d = dir.to_str().unwrap();
+    egress(&["paper", "--out", d]);
+    for f in ["table1_comparison.md", "table1_comparison.csv", "reproduction.json", "pulses.png", "table1_model_curves.png", "turns_scatter.png", "human_vs_dummy.png"] {
+        assert!(dir.join(f).metadata().unwrap().len() > 0, "{f} written");
+    }
+    let c1 = dir.join("curves/5842-tower-145lb.csv");
+    let c2 = dir.join("curves/5843-tower-145lb.csv");
+    let params = dir.join("fitted.ron");
+    let json = egress(&[
+        "fit",
+        c1.to_str().unwrap(),
+        c2.to_str().unwrap(),
+        "--model",
+        "bilinear",
+        "--weight-lb",
+        "145",
+        "--json",
+        "--params-out",
+        params.to_str().unwrap(),
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(v["model"], "bilinear");
+    let p = &v["params"];
+    let lbin = 4.4482216152605 / 0.0254;
+    let rel = |x: &serde_json::Value, t: f64| (x.as_f64().unwrap() - t).abs() / t;
+    assert!(rel(&p["k1_N_per_m"], 1000.0 * lbin) < 1e-6, "{p}");
+    assert!(rel(&p["k2_N_per_m"], 2000.0 * lbin) < 1e-6, "{p}");
+    assert!(rel(&p["dbot_m"], 1.25 * 0.0254) < 1e-6, "{p}");
+    assert!(rel(&p["damping_ratio"], 0.30) < 1e-6, "{p}");
+    assert!(v["rms_error_m"].as_f64().unwrap() < 1e-8);
+    let out = egress(&["lumped", params.to_str().unwrap(), "--tower", "15.5,45.5,0.170,0.169"]);
+    assert!(out.contains("peak compression"));
+}
