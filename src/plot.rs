@@ -92,7 +92,23 @@ fn draw_on<DB: DrawingBackend>(area: &DrawingArea<DB, plotters::coord::Shift>, c
         .y_label_area_size(60)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(|e| e.to_string())?;
-    ch.configure_mesh().x_desc(&c.x_label).y_desc(&c.y_label).label_style(("sans-serif", 14)).draw().map_err(|e| e.to_string())?;
+    let span = (y1 - y0).abs().max(y0.abs().max(y1.abs()) * 1e-12);
+    let yfmt = move |v: &f64| {
+        if span < 1e-2 || span > 1e5 {
+            format!("{v:.2e}")
+        } else {
+            // enough decimals to tell the ticks apart
+            let dec = (2.0 - span.log10().floor()).clamp(0.0, 6.0) as usize;
+            format!("{v:.dec$}")
+        }
+    };
+    ch.configure_mesh()
+        .x_desc(&c.x_label)
+        .y_desc(&c.y_label)
+        .y_label_formatter(&yfmt)
+        .label_style(("sans-serif", 14))
+        .draw()
+        .map_err(|e| e.to_string())?;
     for l in &c.lines {
         let col = color(l.color);
         let pts: Vec<(f64, f64)> = l.x.iter().copied().zip(l.y.iter().copied()).filter(|(a, b)| a.is_finite() && b.is_finite()).collect();
