@@ -8,6 +8,7 @@ pub mod error;
 pub mod fit;
 pub mod forces;
 pub mod lumped;
+pub mod multibody;
 pub mod output;
 pub mod paper;
 pub mod plot;

@@ -145,6 +145,21 @@ impl ForceLaw {
         Ok(ForceLaw::RateDependent { f1, f2, f3, f4 })
     }
 
+    /// Linear spring and linear damper, `F = max(k D + c D', 0)` (rate-dependent form with `F1 = k D`
+    /// and `F4 = c D'`), with `k` [N per unit of `D`] and `c` [N s per unit of `D`]. The spring term
+    /// holds beyond `D = 1e3` and the damping term beyond `|D'| = 1e6` (unit of `D` per s), far outside
+    /// any physical contact. Errors for negative or non-finite `k` or `c`.
+    pub fn linear(k: f64, c: f64) -> Result<Self> {
+        for (name, v) in [("k", k), ("c", c)] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(Error::invalid("contact law", name, format!("coefficient {v} must be finite and >= 0")));
+            }
+        }
+        let f1 = ForceFunction::polynomial([0.0, k, 0.0, 0.0, 0.0, 0.0], 0.0, 1e3)?;
+        let f4 = (c > 0.0).then(|| ForceFunction::polynomial([0.0, c, 0.0, 0.0, 0.0, 0.0], -1e6, 1e6)).transpose()?;
+        Self::rate_dependent(f1, None, None, f4)
+    }
+
     /// Advance the history to deflection `d` (unit of `D`; values below 0 count as 0) and return the
     /// force magnitude [N] at `(d, d_rate)` (`d_rate` in unit of `D` per s, used only by the
     /// rate-dependent form). Call once per accepted time step per contact. Never negative; no

@@ -1,0 +1,151 @@
+//! Running an assembly: settings, the step loop over [`STAGES`], and the record.
+
+use nalgebra::Vector3;
+
+use super::assembly::Assembly;
+use super::record::Record;
+use super::stages::{self, Stage, STAGES};
+use super::state::State;
+use super::world::{BodyKinematics, JointMethod, World};
+use crate::{Error, Result};
+
+/// How to run an assembly.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// Time step [s], > 0 (e.g. 1e-4 for impulse joints).
+    pub dt: f64,
+    /// Joint method.
+    pub method: JointMethod,
+    /// Settle time before the pulse [s], >= 0: the occupant starts at `t = -settle_s` in its
+    /// initial posture, at rest, in the stationary seat under gravity.
+    pub settle_s: f64,
+    /// Extra numerical damping rate during the settle phase only [1/s], >= 0 (see
+    /// [`stages::settle_damping`]); switched off at t = 0. Keep `settle_damping * dt` well below 1.
+    pub settle_damping: f64,
+    /// Simulated time after the pulse start [s], >= 0.
+    pub duration_s: f64,
+    /// Record every this many steps (>= 1), starting at t = 0.
+    pub record_every: usize,
+    /// rapier internal PGS iterations (impulse joints: 4 cuts joint gaps about 5x; NOTES §3), >= 1.
+    pub pgs_iterations: usize,
+}
+
+impl Default for Settings {
+    /// Impulse joints at 1e-4 s, 0.3 s settle with 20 1/s damping, 0.3 s run, every step recorded.
+    fn default() -> Self {
+        Self {
+            dt: 1e-4,
+            method: JointMethod::Impulse,
+            settle_s: 0.3,
+            settle_damping: 20.0,
+            duration_s: 0.3,
+            record_every: 1,
+            pgs_iterations: 4,
+        }
+    }
+}
+
+impl Settings {
+    fn validate(&self) -> Result<()> {
+        let bad = |f: &str, m: String| Err(Error::invalid("settings", f, m));
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return bad("dt", format!("time step {} s must be > 0", self.dt));
+        }
+        for (f, v) in [("settle_s", self.settle_s), ("settle_damping", self.settle_damping), ("duration_s", self.duration_s)] {
+            if !(v.is_finite() && v >= 0.0) {
+                return bad(f, format!("{v} must be finite and >= 0"));
+            }
+        }
+        if self.record_every == 0 {
+            return bad("record_every", "must be >= 1".into());
+        }
+        Ok(())
+    }
+}
+
+fn empty_record(a: &Assembly) -> Record {
+    let d = a.desc();
+    Record {
+        body_names: d.bodies.iter().map(|b| b.name.clone()).collect(),
+        plane_names: d.seat.planes.iter().map(|p| p.name.clone()).collect(),
+        belt_names: d.belts.iter().map(|b| b.name.clone()).collect(),
+        joint_names: d.joints.iter().map(|j| j.name.clone()).collect(),
+        plane_force_n: vec![Vec::new(); d.seat.planes.len()],
+        belt_tension_n: vec![Vec::new(); d.belts.len()],
+        joint_torque_nm: vec![Vec::new(); d.joints.len()],
+        ..Record::default()
+    }
+}
+
+fn record_sample(a: &Assembly, s: &State, r: &mut Record) {
+    let d = a.desc();
+    let m = a.total_mass();
+    let (mut x, mut v) = (Vector3::zeros(), Vector3::zeros());
+    for (b, k) in d.bodies.iter().zip(&s.bodies) {
+        x += b.mass * k.position;
+        v += b.mass * k.velocity;
+    }
+    r.time_s.push(s.t);
+    r.cg_m.push(s.seat.to_seat(&(x / m)));
+    r.cg_vel_m_s.push(v / m - s.seat.velocity);
+    for (col, f) in r.plane_force_n.iter_mut().zip(&s.plane_force) {
+        col.push(*f);
+    }
+    for (col, t) in r.belt_tension_n.iter_mut().zip(&s.belt_tension) {
+        col.push(*t);
+    }
+    for (col, t) in r.joint_torque_nm.iter_mut().zip(&s.joint_torque) {
+        col.push(*t);
+    }
+    r.energy_j.push(stages::body_energy(a, s) + s.elastic_energy);
+}
+
+/// Run `assembly` with `settings`: settle from `t = -settle_s` (rounded to whole steps), then the
+/// pulse from t = 0 to `duration_s`. Each step runs [`STAGES`] in order. Errors with
+/// [`Error::Diverged`] (time and body) when the state blows up, or [`Error::Invalid`] for bad
+/// settings. Deterministic: the same inputs give a bitwise-identical record, also when several runs
+/// execute in parallel.
+pub fn run(assembly: &Assembly, settings: &Settings) -> Result<Record> {
+    settings.validate()?;
+    let dt = settings.dt;
+    let n_settle = (settings.settle_s / dt).round() as i64;
+    let n_end = (settings.duration_s / dt).round() as i64;
+    let mut world = World::new(assembly, settings.method, dt, settings.pgs_iterations);
+    let motion = &assembly.desc().motion;
+    let t0 = -(n_settle as f64) * dt;
+    let kin0 = BodyKinematics {
+        position: Vector3::zeros(),
+        rotation: nalgebra::UnitQuaternion::identity(),
+        velocity: Vector3::zeros(),
+        omega: Vector3::zeros(),
+    };
+    let mut s = State::new(assembly, t0, motion.state(t0), vec![kin0; assembly.desc().bodies.len()]);
+    let mut record = empty_record(assembly);
+    for n in -n_settle..=n_end {
+        // Time from the step index, not accumulated: t = 0 exactly at the pulse start.
+        s.t = n as f64 * dt;
+        for stage in STAGES {
+            match stage {
+                Stage::SeatKinematics => s.seat = motion.state(s.t),
+                Stage::BodyState => stages::body_state(&mut world, &mut s),
+                Stage::DivergenceCheck => stages::divergence_check(assembly, &s)?,
+                Stage::Contacts => stages::contacts(assembly, &mut s),
+                Stage::JointResistance => stages::joint_resistance(assembly, &mut s),
+                Stage::Belts => stages::belts(assembly, &mut s),
+                Stage::SettleDamping => stages::settle_damping(assembly, &mut s, settings.settle_damping),
+                Stage::Record => {
+                    if n >= 0 && n % settings.record_every as i64 == 0 {
+                        record_sample(assembly, &s, &mut record);
+                    }
+                }
+                Stage::ApplyForces => stages::apply_forces(&mut world, &s),
+                Stage::Integrate => {
+                    if n < n_end {
+                        world.step();
+                    }
+                }
+            }
+        }
+    }
+    Ok(record)
+}

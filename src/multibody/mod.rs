@@ -1,0 +1,53 @@
+//! The multibody engine: an ATB-style occupant of rigid bodies, joints, contacts and belts, moved by
+//! a prescribed seat, integrated by rapier.
+//!
+//! ## Frames (ATB convention: x forward, y right, z down)
+//! * **Inertial frame**: the seat frame at rest before the pulse. Gravity is
+//!   [`AssemblyDesc::gravity`], `(0, 0, +g)` for an upright seat. rapier integrates the bodies here.
+//! * **Seat frame**: fixed in the seat; coincides with the inertial frame until the pulse starts,
+//!   then translates with the prescribed motion ([`seat::SeatMotion`]; rotation not supported yet,
+//!   so its axes stay parallel to the inertial axes). Contact planes, belt anchors and initial
+//!   poses are given in it; recorded C.G. positions are in it.
+//! * **Body frames**: one per body, origin at the body's C.G. (required: rapier's multibody
+//!   dynamics assume it), axes fixed in the body; ellipsoids, joint points and belt points are in it.
+//! * **Joint frames**: fixed in parent and child, coinciding in the initial posture (the neutral
+//!   posture of the joint springs); see [`assembly::JointDesc::frame_in_parent`].
+//!
+//! ## How the seat couples
+//! The seat is not a rapier body. Its state at time t is the exact integral of its piecewise-linear
+//! acceleration. Every coupling to it (plane contacts, belts anchored on it) is a force computed by
+//! egress from the seat pose and velocity at t and the bodies' state at t, applied to the bodies as
+//! rapier user forces, constant over the step (one substep, `num_solver_iterations = 1`).
+//!
+//! ## Joints ([`world::JointMethod`])
+//! *Impulse*: rapier impulse joints (spherical / revolute). *Multibody*: rapier reduced-coordinate
+//! joints, root = `bodies[0]` (dynamic, free), default DOF damping zeroed, link velocities from
+//! the Jacobians. In both, joint resistance torques come from the true relative rotation of the
+//! two joint frames ([`crate::forces::joint`]) and act equal and opposite on child and parent.
+//!
+//! ## A step
+//! [`stages::STAGES`], in order: `SeatKinematics`, `BodyState`, `DivergenceCheck`, `Contacts`,
+//! `JointResistance`, `Belts`, `SettleDamping`, `Record`, `ApplyForces`, `Integrate`.
+//!
+//! ## Settle
+//! The run starts at `t = -settle_s` in the initial posture at rest; the seat is stationary until
+//! t = 0 (the pulse start) and the occupant settles under gravity, optionally with an extra damping
+//! ([`engine::Settings::settle_damping`]) that is switched off at t = 0. Only t >= 0 is recorded.
+
+pub mod assembly;
+pub mod energy;
+pub mod engine;
+pub mod record;
+pub mod seat;
+pub mod stages;
+pub mod state;
+pub mod world;
+
+pub use assembly::{
+    Assembly, AssemblyDesc, BeltDesc, BeltPointDesc, BodyDesc, ContactEllipsoid, EllipsoidContactDesc, JointDesc,
+    JointType, PlaneContactDesc, SeatAnchor, SeatDesc, SeatPlane,
+};
+pub use engine::{run, Settings};
+pub use record::Record;
+pub use seat::{SeatMotion, SeatState};
+pub use world::JointMethod;

@@ -1,0 +1,66 @@
+//! Recorded outputs of a run, one sample per recorded step, as columns.
+
+use nalgebra::Vector3;
+
+/// Time histories from t = 0 (pulse start) on. Every column has one entry per sample; nested
+/// columns are indexed `[element][sample]`. The seat frame follows ATB (x forward, y right, z
+/// down); since the seat does not rotate, seat-frame vectors have the inertial frame's axes.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Record {
+    /// Body names, in assembly order.
+    pub body_names: Vec<String>,
+    /// Seat plane names, in assembly order.
+    pub plane_names: Vec<String>,
+    /// Belt names, in assembly order.
+    pub belt_names: Vec<String>,
+    /// Joint names, in assembly order.
+    pub joint_names: Vec<String>,
+    /// Sample time [s]; 0 = pulse start (the settle phase before it is not recorded).
+    pub time_s: Vec<f64>,
+    /// Whole-body C.G. `sum m_i x_i / sum m_i`, seat frame [m] (z down: +z is toward the seat pan).
+    pub cg_m: Vec<Vector3<f64>>,
+    /// Velocity of the whole-body C.G. relative to the seat, seat axes [m/s].
+    pub cg_vel_m_s: Vec<Vector3<f64>>,
+    /// Per seat plane: total contact force (normal + friction) exerted **by the plane on the
+    /// occupant**, seat axes [N] (a seat pan pushing up gives a negative z).
+    pub plane_force_n: Vec<Vec<Vector3<f64>>>,
+    /// Per belt: tension [N], >= 0.
+    pub belt_tension_n: Vec<Vec<f64>>,
+    /// Per joint: resistance torque on the child body (the parent gets the opposite), seat axes
+    /// [N m]; zero for joints without resistance.
+    pub joint_torque_nm: Vec<Vec<Vector3<f64>>>,
+    /// Total mechanical energy [J]: kinetic (translation + rotation, inertial frame) plus
+    /// gravitational potential `-sum m_i g . x_i` (inertial frame, zero at the inertial origin) plus
+    /// the elastic energy of the springs (see [`super::energy`]).
+    pub energy_j: Vec<f64>,
+}
+
+impl Record {
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.time_s.len()
+    }
+
+    /// Whether no sample was recorded.
+    pub fn is_empty(&self) -> bool {
+        self.time_s.is_empty()
+    }
+
+    /// Every recorded number as its bit pattern, in a fixed order: two records are bitwise
+    /// identical iff their fingerprints are equal (unlike `==`, this tells `-0.0` from `0.0` and
+    /// matches NaNs).
+    pub fn fingerprint(&self) -> Vec<u64> {
+        let mut out = Vec::new();
+        let v3 = |out: &mut Vec<u64>, v: &Vector3<f64>| out.extend(v.iter().map(|x| x.to_bits()));
+        out.extend(self.time_s.iter().map(|x| x.to_bits()));
+        out.extend(self.energy_j.iter().map(|x| x.to_bits()));
+        for v in self.cg_m.iter().chain(&self.cg_vel_m_s) {
+            v3(&mut out, v);
+        }
+        for v in self.plane_force_n.iter().chain(&self.joint_torque_nm).flatten() {
+            v3(&mut out, v);
+        }
+        out.extend(self.belt_tension_n.iter().flatten().map(|x| x.to_bits()));
+        out
+    }
+}

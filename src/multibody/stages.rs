@@ -1,0 +1,244 @@
+//! The ordered stages of one time step; see [`STAGES`].
+//!
+//! Each stage is a function of the run's [`State`] (and the rapier [`World`] for the stages that
+//! touch it). Force stages accumulate into `State::force` / `State::torque` (inertial frame, about
+//! each body's C.G.) and into their own outputs; [`Stage::ApplyForces`] hands the totals to rapier,
+//! which holds them constant over the step.
+
+use nalgebra::{UnitQuaternion, Vector3};
+
+use super::assembly::{Assembly, BeltPoint};
+use super::energy::{joint_energy, law_energy};
+use super::state::State;
+use super::world::World;
+use crate::forces::belt::Belt;
+use crate::forces::ellipsoid::{ellipsoid_ellipsoid_from, plane_ellipsoid, Ellipsoid, Plane, Rectangle};
+use crate::forces::joint::JointMotion;
+use crate::{Error, Result};
+
+/// One named stage of a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stage {
+    /// Seat pose, velocity and acceleration at `t` from the prescribed motion (exact integral).
+    SeatKinematics,
+    /// Read body poses and velocities from rapier (multibody: Jacobian velocities); clear the
+    /// force accumulators and per-step outputs.
+    BodyState,
+    /// Stop with [`Error::Diverged`] on NaN, `|v - v_seat| > 100 m/s` or `|w| > 1000 rad/s`.
+    DivergenceCheck,
+    /// Plane-ellipsoid (seat) and ellipsoid-ellipsoid (body-body) contact forces and friction.
+    Contacts,
+    /// Joint resistance torques from the true relative rotation, equal and opposite.
+    JointResistance,
+    /// Belt tensions and the forces at their body points.
+    Belts,
+    /// Settle phase only (t < 0): numerical damping toward the seat's motion.
+    SettleDamping,
+    /// Append a sample to the record (t >= 0, every `record_every` steps).
+    Record,
+    /// Hand the accumulated forces and torques to rapier.
+    ApplyForces,
+    /// One rapier step (symplectic Euler, one substep).
+    Integrate,
+}
+
+/// The stages of every step, in order. Forces are computed from the state at `t` and recorded with
+/// it; `Integrate` then advances to `t + dt`. (`DivergenceCheck` on the state read at the start of a
+/// step checks the result of the previous `Integrate`.)
+pub const STAGES: [Stage; 10] = [
+    Stage::SeatKinematics,
+    Stage::BodyState,
+    Stage::DivergenceCheck,
+    Stage::Contacts,
+    Stage::JointResistance,
+    Stage::Belts,
+    Stage::SettleDamping,
+    Stage::Record,
+    Stage::ApplyForces,
+    Stage::Integrate,
+];
+
+/// Largest C.G. speed relative to the seat before a run counts as diverged [m/s].
+pub const MAX_SPEED: f64 = 100.0;
+/// Largest angular speed before a run counts as diverged [rad/s].
+pub const MAX_ANGULAR_SPEED: f64 = 1000.0;
+
+/// [`Stage::BodyState`].
+pub fn body_state(world: &mut World, s: &mut State) {
+    world.read(&mut s.bodies);
+    s.force.iter_mut().chain(s.torque.iter_mut()).chain(s.plane_force.iter_mut()).chain(s.joint_torque.iter_mut()).for_each(|v| *v = Vector3::zeros());
+    s.belt_tension.iter_mut().for_each(|v| *v = 0.0);
+    s.elastic_energy = 0.0;
+}
+
+/// [`Stage::DivergenceCheck`].
+pub fn divergence_check(a: &Assembly, s: &State) -> Result<()> {
+    for (i, k) in s.bodies.iter().enumerate() {
+        let finite = k.position.iter().chain(k.velocity.iter()).chain(k.omega.iter()).chain(k.rotation.coords.iter()).all(|v| v.is_finite());
+        let (v, w) = ((k.velocity - s.seat.velocity).norm(), k.omega.norm());
+        let msg = if !finite {
+            "non-finite position or velocity".to_string()
+        } else if v > MAX_SPEED {
+            format!("speed relative to the seat {v:.3e} m/s exceeds {MAX_SPEED} m/s")
+        } else if w > MAX_ANGULAR_SPEED {
+            format!("angular speed {w:.3e} rad/s exceeds {MAX_ANGULAR_SPEED} rad/s")
+        } else {
+            continue;
+        };
+        return Err(Error::Diverged { time_s: s.t, location: a.desc().bodies[i].name.clone(), msg });
+    }
+    Ok(())
+}
+
+/// The seat plane `p` (seat frame) in the inertial frame, for a seat displaced by `offset` [m].
+fn plane_at(p: &Plane, offset: &Vector3<f64>) -> Plane {
+    Plane {
+        point: p.point + offset,
+        normal: p.normal,
+        extent: p.extent.map(|r| Rectangle { corner: r.corner + offset, ..r }),
+    }
+}
+
+/// Contact ellipsoid `e` of a body in the inertial frame.
+fn ellipsoid_at(k: &super::world::BodyKinematics, e: &super::assembly::ContactEllipsoid) -> Ellipsoid {
+    Ellipsoid { centre: k.point(&e.centre), rotation: k.rotation * e.rotation, semi_axes: e.semi_axes }
+}
+
+/// [`Stage::Contacts`]. The penetration rate is the approach speed along the normal of the body's
+/// material point at the deepest point (exact derivative of the penetration); friction acts on the
+/// sliding velocity at the point of force application.
+pub fn contacts(a: &Assembly, s: &mut State) {
+    let d = a.desc();
+    for (k, pc) in d.plane_contacts.iter().enumerate() {
+        let (p, b) = a.plane_contacts()[k];
+        let plane = plane_at(&d.seat.planes[p].plane, &s.seat.position);
+        let kin = s.bodies[b];
+        let ell = ellipsoid_at(&kin, &d.bodies[b].ellipsoids[pc.ellipsoid]);
+        let Some(pen) = plane_ellipsoid(&plane, &ell, pc.rho) else {
+            pc.law.step(&mut s.plane_contacts[k], 0.0, 0.0);
+            continue;
+        };
+        let n = pen.normal.into_inner();
+        let rate = -n.dot(&(kin.velocity_at(&pen.deepest) - s.seat.velocity));
+        let fn_ = pc.law.step(&mut s.plane_contacts[k], pen.depth, rate);
+        let v_rel = kin.velocity_at(&pen.point) - s.seat.velocity;
+        let f = fn_ * n + pc.friction.force(fn_, &(v_rel - n * n.dot(&v_rel)));
+        s.add_force_at(b, &f, &pen.point);
+        s.plane_force[p] += f;
+        s.elastic_energy += law_energy(&pc.law, pen.depth);
+    }
+    for (k, ec) in d.ellipsoid_contacts.iter().enumerate() {
+        let (ba, bb) = a.ellipsoid_contacts()[k];
+        let (ka, kb) = (s.bodies[ba], s.bodies[bb]);
+        let e1 = ellipsoid_at(&ka, &d.bodies[ba].ellipsoids[ec.ellipsoid_a]);
+        let e2 = ellipsoid_at(&kb, &d.bodies[bb].ellipsoids[ec.ellipsoid_b]);
+        let (state, guess) = &mut s.ellipsoid_contacts[k];
+        let Some(pen) = ellipsoid_ellipsoid_from(&e1, &e2, *guess) else {
+            ec.law.step(state, 0.0, 0.0);
+            continue;
+        };
+        *guess = Some(pen.normal);
+        let n = pen.normal.into_inner();
+        let v_rel = kb.velocity_at(&pen.point) - ka.velocity_at(&pen.point);
+        let fn_ = ec.law.step(state, pen.depth, -n.dot(&v_rel));
+        let f = fn_ * n + ec.friction.force(fn_, &(v_rel - n * n.dot(&v_rel)));
+        s.add_force_at(bb, &f, &pen.point);
+        s.add_force_at(ba, &-f, &pen.point);
+        s.elastic_energy += law_energy(&ec.law, pen.depth);
+    }
+}
+
+/// [`Stage::JointResistance`].
+pub fn joint_resistance(a: &Assembly, s: &mut State) {
+    let d = a.desc();
+    for (j, jd) in d.joints.iter().enumerate() {
+        let Some(r) = &jd.resistance else { continue };
+        let jr = &a.joints()[j];
+        let (kp, kc) = (s.bodies[jr.parent], s.bodies[jr.child]);
+        let frame = |q: UnitQuaternion<f64>, f: UnitQuaternion<f64>| q * f;
+        let m = JointMotion {
+            parent: frame(kp.rotation, jd.frame_in_parent),
+            child: frame(kc.rotation, jr.frame_in_child),
+            omega_parent: kp.omega,
+            omega_child: kc.omega,
+        };
+        let t = r.torque(&m);
+        s.torque[jr.child] += t.torque_on_child;
+        s.torque[jr.parent] -= t.torque_on_child;
+        s.joint_torque[j] = t.torque_on_child;
+        s.elastic_energy += joint_energy(r, &t);
+    }
+}
+
+/// [`Stage::Belts`]. The strain rate is the exact rate of the routed length over `L0` (0 while the
+/// belt is slack); forces at seat anchors act on the prescribed seat and are dropped.
+pub fn belts(a: &Assembly, s: &mut State) {
+    let d = a.desc();
+    for (k, bd) in d.belts.iter().enumerate() {
+        let pts = &a.belt_points()[k];
+        let mut length_rate = 0.0;
+        for (i, p) in pts.iter().enumerate() {
+            s.belt_points[k][i] = match p {
+                BeltPoint::Seat(x) => s.seat.to_inertial(x),
+                BeltPoint::Body(b, x) => s.bodies[*b].point(x),
+            };
+        }
+        let vel = |i: usize, x: &Vector3<f64>| match pts[i] {
+            BeltPoint::Seat(_) => s.seat.velocity,
+            BeltPoint::Body(b, _) => s.bodies[b].velocity_at(x),
+        };
+        let xs = &s.belt_points[k];
+        for i in 0..xs.len() - 1 {
+            if let Some(u) = (xs[i + 1] - xs[i]).try_normalize(0.0) {
+                length_rate += u.dot(&(vel(i + 1, &xs[i + 1]) - vel(i, &xs[i])));
+            }
+        }
+        let strain = bd.belt.strain(Belt::length(xs));
+        let rate = if strain > 0.0 { length_rate / bd.belt.reference_length } else { 0.0 };
+        let tension = bd.belt.step(&mut s.belts[k], &s.belt_points[k], rate, &mut s.belt_forces[k]);
+        s.belt_tension[k] = tension;
+        s.elastic_energy += bd.belt.reference_length * law_energy(&bd.belt.law, strain);
+        for (i, p) in pts.iter().enumerate() {
+            if let BeltPoint::Body(b, _) = p {
+                let (f, x) = (s.belt_forces[k][i], s.belt_points[k][i]);
+                s.add_force_at(*b, &f, &x);
+            }
+        }
+    }
+}
+
+/// [`Stage::SettleDamping`]: while `t < 0`, force `-rate m_i (v_i - v_seat)` [N] and torque
+/// `-rate I_i w_i` [N m] on every body (`rate` [1/s], `I_i` the inertia tensor in the inertial frame).
+pub fn settle_damping(a: &Assembly, s: &mut State, rate: f64) {
+    if s.t >= 0.0 || rate == 0.0 {
+        return;
+    }
+    for (i, b) in a.desc().bodies.iter().enumerate() {
+        let k = s.bodies[i];
+        s.force[i] -= rate * b.mass * (k.velocity - s.seat.velocity);
+        let axes = k.rotation * b.principal_axes;
+        let w_p = axes.inverse_transform_vector(&k.omega);
+        s.torque[i] -= rate * axes.transform_vector(&b.principal_inertia.component_mul(&w_p));
+    }
+}
+
+/// [`Stage::ApplyForces`].
+pub fn apply_forces(world: &mut World, s: &State) {
+    for i in 0..s.force.len() {
+        world.apply(i, &s.force[i], &s.torque[i]);
+    }
+}
+
+/// Kinetic plus gravitational potential energy of the bodies [J], inertial frame.
+pub fn body_energy(a: &Assembly, s: &State) -> f64 {
+    let d = a.desc();
+    d.bodies
+        .iter()
+        .zip(&s.bodies)
+        .map(|(b, k)| {
+            let w_p = (k.rotation * b.principal_axes).inverse_transform_vector(&k.omega);
+            0.5 * b.mass * k.velocity.norm_squared() + 0.5 * w_p.dot(&b.principal_inertia.component_mul(&w_p))
+                - b.mass * d.gravity.dot(&k.position)
+        })
+        .sum()
+}

@@ -1,0 +1,73 @@
+//! The mutable state of one run between and within steps (everything rapier does not hold).
+
+use nalgebra::{Unit, Vector3};
+
+use super::assembly::Assembly;
+use super::seat::SeatState;
+use super::world::BodyKinematics;
+use crate::forces::contact::ContactState;
+
+/// Mutable per-run state. Force accumulators and per-step outputs are cleared at the start of each
+/// step by the stages that own them.
+#[derive(Debug, Clone)]
+pub struct State {
+    /// Current time [s] (negative during the settle phase, 0 at the pulse start).
+    pub t: f64,
+    /// Seat state at `t`, inertial frame.
+    pub seat: SeatState,
+    /// Body poses and velocities at `t`, inertial frame.
+    pub bodies: Vec<BodyKinematics>,
+    /// Force accumulated on each body this step, through its C.G., inertial frame [N].
+    pub force: Vec<Vector3<f64>>,
+    /// Torque accumulated on each body this step, about its C.G., inertial frame [N m].
+    pub torque: Vec<Vector3<f64>>,
+    /// Loading history of each plane contact.
+    pub plane_contacts: Vec<ContactState>,
+    /// Loading history and last contact normal (warm start, inertial frame) of each ellipsoid contact.
+    pub ellipsoid_contacts: Vec<(ContactState, Option<Unit<Vector3<f64>>>)>,
+    /// Loading history of each belt (in strain).
+    pub belts: Vec<ContactState>,
+    /// This step: total force of each seat plane on the occupant, inertial (= seat) axes [N].
+    pub plane_force: Vec<Vector3<f64>>,
+    /// This step: tension of each belt [N].
+    pub belt_tension: Vec<f64>,
+    /// This step: resistance torque on the child of each joint, inertial axes [N m].
+    pub joint_torque: Vec<Vector3<f64>>,
+    /// This step: elastic energy stored in contacts, belts and joint springs [J].
+    pub elastic_energy: f64,
+    /// Scratch per belt: point positions, inertial frame [m].
+    pub belt_points: Vec<Vec<Vector3<f64>>>,
+    /// Scratch per belt: forces at the points, inertial frame [N].
+    pub belt_forces: Vec<Vec<Vector3<f64>>>,
+}
+
+impl State {
+    /// Fresh state for `assembly` (nothing loaded), at time `t` [s].
+    pub fn new(assembly: &Assembly, t: f64, seat: SeatState, bodies: Vec<BodyKinematics>) -> Self {
+        let d = assembly.desc();
+        let n = d.bodies.len();
+        Self {
+            t,
+            seat,
+            bodies,
+            force: vec![Vector3::zeros(); n],
+            torque: vec![Vector3::zeros(); n],
+            plane_contacts: vec![ContactState::default(); d.plane_contacts.len()],
+            ellipsoid_contacts: vec![(ContactState::default(), None); d.ellipsoid_contacts.len()],
+            belts: vec![ContactState::default(); d.belts.len()],
+            plane_force: vec![Vector3::zeros(); d.seat.planes.len()],
+            belt_tension: vec![0.0; d.belts.len()],
+            joint_torque: vec![Vector3::zeros(); d.joints.len()],
+            elastic_energy: 0.0,
+            belt_points: d.belts.iter().map(|b| vec![Vector3::zeros(); b.points.len()]).collect(),
+            belt_forces: d.belts.iter().map(|b| vec![Vector3::zeros(); b.points.len()]).collect(),
+        }
+    }
+
+    /// Add force `f` [N] acting at inertial point `x` [m] on body `b` (inertial frame).
+    #[inline]
+    pub fn add_force_at(&mut self, b: usize, f: &Vector3<f64>, x: &Vector3<f64>) {
+        self.force[b] += f;
+        self.torque[b] += (x - self.bodies[b].position).cross(f);
+    }
+}

@@ -1,0 +1,243 @@
+//! The rapier side: occupant bodies as dynamic rapier bodies in an inertial world, joined by impulse
+//! or multibody joints. No colliders: every contact, belt and joint resistance is a force computed by
+//! egress and applied as a user force ([`World::apply`]), held constant over one step (one substep).
+//!
+//! Conversions between nalgebra (egress's API) and glam (rapier's math) are done component-wise here.
+
+use nalgebra::{UnitQuaternion, Vector3};
+use rapier3d_f64::math::{Pose, Rotation, Vector};
+use rapier3d_f64::prelude::*;
+
+use super::assembly::{Assembly, JointType};
+
+/// How the joints are enforced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum JointMethod {
+    /// rapier impulse joints (maximal coordinates, iterative constraint solver; small joint gaps).
+    Impulse,
+    /// rapier multibody joints (reduced coordinates: joints held exactly; root = `bodies[0]`,
+    /// dynamic, with a free 6-DoF joint to the world; rapier's default 0.1 N m s/rad angular DOF
+    /// damping is set to zero).
+    Multibody,
+}
+
+/// Pose and velocity of one body, inertial frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyKinematics {
+    /// Position of the C.G. (body frame origin), inertial frame [m].
+    pub position: Vector3<f64>,
+    /// Rotation from the body frame to the inertial frame.
+    pub rotation: UnitQuaternion<f64>,
+    /// Velocity of the C.G., inertial frame [m/s].
+    pub velocity: Vector3<f64>,
+    /// Angular velocity, inertial frame [rad/s].
+    pub omega: Vector3<f64>,
+}
+
+impl BodyKinematics {
+    /// Velocity [m/s] of the body's material point at inertial position `x` [m].
+    #[inline]
+    pub fn velocity_at(&self, x: &Vector3<f64>) -> Vector3<f64> {
+        self.velocity + self.omega.cross(&(x - self.position))
+    }
+
+    /// Inertial position [m] of the body-frame point `p` [m].
+    #[inline]
+    pub fn point(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.position + self.rotation * p
+    }
+}
+
+#[inline]
+pub(crate) fn to_glam(v: &Vector3<f64>) -> Vector {
+    Vector::new(v.x, v.y, v.z)
+}
+
+#[inline]
+fn from_glam(v: Vector) -> Vector3<f64> {
+    Vector3::new(v.x, v.y, v.z)
+}
+
+#[inline]
+fn rot_to_glam(q: &UnitQuaternion<f64>) -> Rotation {
+    Rotation::from_xyzw(q.i, q.j, q.k, q.w)
+}
+
+#[inline]
+fn rot_from_glam(q: Rotation) -> UnitQuaternion<f64> {
+    UnitQuaternion::new_normalize(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z))
+}
+
+/// The rapier world of one run.
+pub struct World {
+    method: JointMethod,
+    gravity: Vector,
+    params: IntegrationParameters,
+    pipeline: PhysicsPipeline,
+    islands: IslandManager,
+    broad_phase: DefaultBroadPhase,
+    narrow_phase: NarrowPhase,
+    bodies: RigidBodySet,
+    colliders: ColliderSet,
+    impulse_joints: ImpulseJointSet,
+    multibody_joints: MultibodyJointSet,
+    soft_bodies: SoftBodySet,
+    ccd: CCDSolver,
+    handles: Vec<RigidBodyHandle>,
+    /// Multibody link id of each body (multibody method only).
+    links: Vec<usize>,
+    /// Scratch: generalized velocity of the multibody.
+    qdot: nalgebra::DVector<f64>,
+}
+
+impl World {
+    /// Build the world for `assembly` in its initial posture (seat frame = inertial frame at rest),
+    /// stepping by `dt` [s] with `pgs_iterations` internal PGS iterations (impulse joints).
+    pub fn new(assembly: &Assembly, method: JointMethod, dt: f64, pgs_iterations: usize) -> Self {
+        let desc = assembly.desc();
+        let mut params = IntegrationParameters::default();
+        params.dt = dt;
+        // One substep: user forces are held constant over the step (NOTES §3).
+        params.num_solver_iterations = 1;
+        params.num_internal_pgs_iterations = pgs_iterations.max(1);
+        params.normalized_max_linear_velocity = f64::MAX;
+        params.max_ccd_substeps = 0;
+        let mut bodies = RigidBodySet::new();
+        let handles: Vec<_> = desc
+            .bodies
+            .iter()
+            .map(|b| {
+                let mass = MassProperties::with_principal_inertia_frame(
+                    Vector::ZERO,
+                    b.mass,
+                    to_glam(&b.principal_inertia),
+                    rot_to_glam(&b.principal_axes),
+                );
+                let rb = RigidBodyBuilder::dynamic()
+                    .pose(Pose::from_parts(to_glam(&b.position), rot_to_glam(&b.orientation)))
+                    .additional_mass_properties(mass)
+                    .can_sleep(false)
+                    .linear_damping(0.0)
+                    .angular_damping(0.0)
+                    .build();
+                bodies.insert(rb)
+            })
+            .collect();
+        let mut impulse_joints = ImpulseJointSet::new();
+        let mut multibody_joints = MultibodyJointSet::new();
+        for &j in assembly.joint_order() {
+            let (jd, jr) = (&desc.joints[j], &assembly.joints()[j]);
+            // rapier's free revolute axis is the joint frames' x axis: turn x onto the pin axis.
+            let (mask, to_axis) = match jd.kind {
+                JointType::Ball => (JointAxesMask::LOCKED_SPHERICAL_AXES, UnitQuaternion::identity()),
+                JointType::Pin { axis } => (
+                    JointAxesMask::LOCKED_REVOLUTE_AXES,
+                    UnitQuaternion::rotation_between(&Vector3::x(), &axis).unwrap_or_else(|| {
+                        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI)
+                    }),
+                ),
+            };
+            let f1 = Pose::from_parts(to_glam(&jd.point_in_parent), rot_to_glam(&(jd.frame_in_parent * to_axis)));
+            let f2 = Pose::from_parts(to_glam(&jd.point_in_child), rot_to_glam(&(jr.frame_in_child * to_axis)));
+            let joint = GenericJointBuilder::new(mask).local_frame1(f1).local_frame2(f2).build();
+            let (p, c) = (handles[jr.parent], handles[jr.child]);
+            match method {
+                JointMethod::Impulse => {
+                    impulse_joints.insert(p, c, joint, true);
+                }
+                JointMethod::Multibody => {
+                    multibody_joints.insert(p, c, joint, true).expect("validated tree: child is a fresh root");
+                }
+            }
+        }
+        let mut links = vec![0; handles.len()];
+        let mut ndofs = 0;
+        if method == JointMethod::Multibody && !desc.joints.is_empty() {
+            for (i, h) in handles.iter().enumerate() {
+                links[i] = multibody_joints.rigid_body_link(*h).expect("every body is a link").id;
+            }
+            let mb_ix = multibody_joints.rigid_body_link(handles[0]).expect("root").multibody;
+            let mb = multibody_joints.get_multibody_mut(mb_ix).expect("multibody");
+            mb.damping_mut().fill(0.0);
+            ndofs = mb.ndofs();
+        }
+        Self {
+            method,
+            gravity: to_glam(&desc.gravity),
+            params,
+            pipeline: PhysicsPipeline::new(),
+            islands: IslandManager::new(),
+            broad_phase: DefaultBroadPhase::new(),
+            narrow_phase: NarrowPhase::new(),
+            bodies,
+            colliders: ColliderSet::new(),
+            impulse_joints,
+            multibody_joints,
+            soft_bodies: SoftBodySet::new(),
+            ccd: CCDSolver::new(),
+            handles,
+            links,
+            qdot: nalgebra::DVector::zeros(ndofs),
+        }
+    }
+
+    /// Whether the multibody path is active (multibody method with at least one joint).
+    fn uses_multibody(&self) -> bool {
+        self.method == JointMethod::Multibody && !self.qdot.is_empty()
+    }
+
+    /// Read every body's current pose and velocity into `out` (inertial frame). For multibody links
+    /// the velocities come from the body Jacobians times the generalized velocity (the rigid-body
+    /// velocities rapier leaves after `step` are stale; NOTES §3).
+    pub fn read(&mut self, out: &mut [BodyKinematics]) {
+        for (i, h) in self.handles.iter().enumerate() {
+            let rb = &self.bodies[*h];
+            let pose = rb.position();
+            out[i] = BodyKinematics {
+                position: from_glam(pose.translation),
+                rotation: rot_from_glam(pose.rotation),
+                velocity: from_glam(rb.linvel()),
+                omega: from_glam(rb.angvel()),
+            };
+        }
+        if self.uses_multibody() {
+            let link = self.multibody_joints.rigid_body_link(self.handles[0]).expect("root");
+            let mb = self.multibody_joints.get_multibody(link.multibody).expect("multibody");
+            self.qdot.copy_from(&mb.generalized_velocity());
+            for (i, k) in out.iter_mut().enumerate() {
+                let v = mb.body_jacobian(self.links[i]) * &self.qdot;
+                k.velocity = Vector3::new(v[0], v[1], v[2]);
+                k.omega = Vector3::new(v[3], v[4], v[5]);
+            }
+        }
+    }
+
+    /// Set the user force [N] (through the C.G.) and torque [N m] on body `i`, inertial frame,
+    /// replacing the previous ones; they act over the next [`step`](Self::step).
+    pub fn apply(&mut self, i: usize, force: &Vector3<f64>, torque: &Vector3<f64>) {
+        let rb = &mut self.bodies[self.handles[i]];
+        rb.reset_forces(false);
+        rb.reset_torques(false);
+        rb.add_force(to_glam(force), false);
+        rb.add_torque(to_glam(torque), false);
+    }
+
+    /// Advance the world by one step `dt` (gravity plus the user forces set by [`apply`](Self::apply)).
+    pub fn step(&mut self) {
+        self.pipeline.step(
+            self.gravity,
+            &self.params,
+            &mut self.islands,
+            &mut self.broad_phase,
+            &mut self.narrow_phase,
+            &mut self.bodies,
+            &mut self.colliders,
+            &mut self.impulse_joints,
+            &mut self.multibody_joints,
+            &mut self.soft_bodies,
+            &mut self.ccd,
+            &(),
+            &(),
+        );
+    }
+}
