@@ -158,6 +158,8 @@ impl World {
             }
             let mb_ix = multibody_joints.rigid_body_link(handles[0]).expect("root").multibody;
             let mb = multibody_joints.get_multibody_mut(mb_ix).expect("multibody");
+            // Forward kinematics now, so that the Jacobians exist before the first step.
+            mb.forward_kinematics(&bodies, true);
             mb.damping_mut().fill(0.0);
             ndofs = mb.ndofs();
         }
@@ -205,7 +207,9 @@ impl World {
             let mb = self.multibody_joints.get_multibody(link.multibody).expect("multibody");
             self.qdot.copy_from(&mb.generalized_velocity());
             for (i, k) in out.iter_mut().enumerate() {
-                let v = mb.body_jacobian(self.links[i]) * &self.qdot;
+                let jac = mb.body_jacobian(self.links[i]);
+                assert_eq!(jac.ncols(), self.qdot.len(), "multibody Jacobian out of date");
+                let v = jac * &self.qdot;
                 k.velocity = Vector3::new(v[0], v[1], v[2]);
                 k.omega = Vector3::new(v[3], v[4], v[5]);
             }

@@ -1,0 +1,464 @@
+//! The multibody engine against independent oracles: the exact lumped solver (one body on a linear
+//! cushion), energy conservation (elastic chain), bitwise determinism (serial and rayon), divergence
+//! reporting, and the two joint methods against each other.
+//!
+//! Run the timing measurement with
+//! `cargo test --release --test multibody_engine -- --ignored --nocapture per_step`.
+
+use egress::forces::belt::Belt;
+use egress::forces::contact::{ForceLaw, Friction};
+use egress::forces::ellipsoid::Plane;
+use egress::forces::joint::{AngularSpring, JointDamping, JointKind, JointResistance};
+use egress::lumped::{simulate, DampingMode, LumpedModel, Spring};
+use egress::multibody::{
+    run, Assembly, AssemblyDesc, BeltDesc, BeltPointDesc, BodyDesc, ContactEllipsoid, EllipsoidContactDesc, JointDesc,
+    JointMethod, JointType, PlaneContactDesc, Record, SeatAnchor, SeatDesc, SeatMotion, SeatPlane, Settings,
+};
+use egress::Error;
+use nalgebra::{Unit, UnitQuaternion, Vector3};
+use rayon::prelude::*;
+
+const G: f64 = 9.80665;
+const UP: Vector3<f64> = Vector3::new(0.0, 0.0, -1.0);
+
+// ---------------------------------------------------------------- builders
+
+/// A body with one solid-ellipsoid contact shape at its C.G. (inertia of that solid ellipsoid),
+/// body axes parallel to the seat's.
+fn body(name: &str, mass: f64, position: Vector3<f64>, semi: Vector3<f64>) -> BodyDesc {
+    let s2 = semi.component_mul(&semi);
+    BodyDesc {
+        name: name.into(),
+        mass,
+        principal_inertia: Vector3::new(s2.y + s2.z, s2.x + s2.z, s2.x + s2.y) * (mass / 5.0),
+        principal_axes: UnitQuaternion::identity(),
+        position,
+        orientation: UnitQuaternion::identity(),
+        ellipsoids: vec![ContactEllipsoid { centre: Vector3::zeros(), rotation: UnitQuaternion::identity(), semi_axes: semi }],
+    }
+}
+
+/// A joint at seat-frame point `at` between bodies placed as in `bodies` (identity orientations).
+fn joint(bodies: &[BodyDesc], name: &str, parent: &str, child: &str, at: Vector3<f64>, kind: JointType, r: Option<JointResistance>) -> JointDesc {
+    let pos = |n: &str| bodies.iter().find(|b| b.name == n).unwrap().position;
+    JointDesc {
+        name: name.into(),
+        parent: parent.into(),
+        child: child.into(),
+        point_in_parent: at - pos(parent),
+        point_in_child: at - pos(child),
+        frame_in_parent: UnitQuaternion::identity(),
+        kind,
+        resistance: r,
+    }
+}
+
+fn ball(k: f64, c: f64) -> JointResistance {
+    let s = AngularSpring::linear(k).unwrap();
+    JointResistance { kind: JointKind::Ball { flexure: s, torsion: s }, damping: JointDamping::new(c, 0.0, 1.0).unwrap() }
+}
+
+fn pin_y(k: f64, c: f64) -> (JointType, Option<JointResistance>) {
+    let axis = Vector3::y_axis();
+    let r = JointResistance { kind: JointKind::Pin { axis, spring: AngularSpring::linear(k).unwrap() }, damping: JointDamping::new(c, 0.0, 1.0).unwrap() };
+    (JointType::Pin { axis }, Some(r))
+}
+
+fn plane(name: &str, point: Vector3<f64>, normal: Vector3<f64>) -> SeatPlane {
+    SeatPlane { name: name.into(), plane: Plane::infinite(point, normal).unwrap() }
+}
+
+/// Seat pan: the plane z = 0, occupant above it (normal -z, ATB z down).
+fn pan() -> SeatPlane {
+    plane("pan", Vector3::zeros(), UP)
+}
+
+fn contact(plane: &str, body: &str, law: ForceLaw, mu: f64) -> PlaneContactDesc {
+    PlaneContactDesc { plane: plane.into(), body: body.into(), ellipsoid: 0, law, friction: Friction::atb(mu).unwrap(), rho: 0.0 }
+}
+
+fn desc(name: &str, bodies: Vec<BodyDesc>, joints: Vec<JointDesc>, planes: Vec<SeatPlane>, contacts: Vec<PlaneContactDesc>, motion: SeatMotion) -> AssemblyDesc {
+    AssemblyDesc {
+        name: name.into(),
+        bodies,
+        joints,
+        seat: SeatDesc { planes, anchors: vec![] },
+        plane_contacts: contacts,
+        ellipsoid_contacts: vec![],
+        belts: vec![],
+        motion,
+        gravity: Vector3::new(0.0, 0.0, G),
+    }
+}
+
+/// Seat acceleration samples every `h` from 0 to `t_end` (upward = -z in the seat frame).
+fn samples(h: f64, t_end: f64, a: impl Fn(f64) -> f64) -> (Vec<f64>, Vec<f64>) {
+    let n = (t_end / h).round() as usize;
+    let t: Vec<f64> = (0..=n).map(|i| i as f64 * h).collect();
+    let acc = t.iter().map(|&t| a(t)).collect();
+    (t, acc)
+}
+
+fn half_sine(peak_g: f64, width: f64) -> impl Fn(f64) -> f64 {
+    move |t| if t < width { peak_g * G * (std::f64::consts::PI * t / width).sin() } else { 0.0 }
+}
+
+fn settings(method: JointMethod, dt: f64, settle_s: f64, duration_s: f64) -> Settings {
+    Settings { dt, method, settle_s, duration_s, ..Settings::default() }
+}
+
+// ---------------------------------------------------------------- acceptance A
+
+const M: f64 = 80.0;
+/// Van Toen et al. 2012 buttocks stiffness [N/m] (NOTES §2).
+const K: f64 = 180.5e3;
+const ZETA: f64 = 0.5;
+const R: f64 = 0.15;
+
+/// 15 g trapezoid: up in 50 ms, held to 150 ms, down to 0 at 650 ms. The slow ramp-down keeps the
+/// cushion loaded (no lift-off, which the linear lumped oracle cannot represent): the test checks
+/// that the oracle's cushion force stays positive.
+fn trapezoid(t: f64) -> f64 {
+    let g15 = 15.0 * G;
+    if t < 0.05 {
+        g15 * t / 0.05
+    } else if t < 0.15 {
+        g15
+    } else if t < 0.65 {
+        g15 * (0.65 - t) / 0.5
+    } else {
+        0.0
+    }
+}
+
+fn one_body(k: f64, dt_pulse: f64, t_end: f64) -> (Assembly, Vec<f64>, Vec<f64>) {
+    let c = 2.0 * ZETA * (k * M).sqrt();
+    let (t, a) = samples(dt_pulse, t_end, trapezoid);
+    let motion = SeatMotion::along(UP, t.clone(), &a).unwrap();
+    // Start at the static deflection m g / k, so the settle only removes round-off.
+    let d_static = M * G / k;
+    let b = body("occupant", M, Vector3::new(0.0, 0.0, -(R - d_static)), Vector3::repeat(R));
+    let d = desc("one body", vec![b], vec![], vec![pan()], vec![contact("pan", "occupant", ForceLaw::linear(k, c).unwrap(), 0.0)], motion);
+    (Assembly::new(d).unwrap(), t, a)
+}
+
+#[test]
+fn acceptance_a_one_body_matches_lumped_linear_model() {
+    let t_end = 0.8;
+    let (asm, t, a) = one_body(K, 1e-4, t_end);
+    let lumped = simulate("A", &LumpedModel::new("A", M, Spring::Linear { k: K }, ZETA, DampingMode::RatioEachPhase).unwrap(), &t, &a).unwrap();
+    // The linear oracle holds only while the cushion pushes: check F = k (d_s + x) + c x' > 0.
+    let c = 2.0 * ZETA * (K * M).sqrt();
+    let f_min = lumped.cg_disp_m.iter().zip(&lumped.cg_vel_m_per_s).map(|(x, v)| K * (M * G / K - x) - c * v).fold(f64::INFINITY, f64::min);
+    assert!(f_min > 0.0, "oracle invalid: the lumped cushion force goes negative ({f_min} N)");
+    let peak = lumped.cg_disp_m.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    for method in [JointMethod::Impulse, JointMethod::Multibody] {
+        let rec = run(&asm, &settings(method, 1e-4, 0.2, t_end)).unwrap();
+        assert_eq!(rec.len(), t.len());
+        let z0 = rec.cg_m[0].z;
+        let err = rec
+            .cg_m
+            .iter()
+            .zip(&lumped.cg_disp_m)
+            .zip(rec.time_s.iter().zip(&t))
+            .map(|((x, l), (tr, tl))| {
+                assert!((tr - tl).abs() < 1e-12);
+                ((x.z - z0) - (-l)).abs()
+            })
+            .fold(0.0, f64::max);
+        println!("acceptance A ({method:?}, dt 1e-4): peak {:.4} mm, max |diff| {:.4} mm = {:.4} % of peak", peak * 1e3, err * 1e3, 100.0 * err / peak);
+        assert!(err / peak < 0.005, "{method:?}: {:.3} % of peak", 100.0 * err / peak);
+    }
+}
+
+// ---------------------------------------------------------------- chains
+
+/// A chain standing on the pan: an ellipsoidal "pelvis" root plus `links` rods leaning forward by
+/// `lean` rad, ball joints (the second one a pin about y) with springs `k` [N m/rad] and viscous
+/// damping `c`; cushion law `law`, friction `mu`.
+fn chain(links: usize, lean: f64, k: f64, c: f64, law: ForceLaw, mu: f64, motion: SeatMotion, drop: f64) -> Assembly {
+    let (semi0, m0) = (Vector3::new(0.15, 0.15, 0.08), 20.0);
+    let mut bodies = vec![body("b0", m0, Vector3::new(0.0, 0.0, -semi0.z - drop), semi0)];
+    let dir = Vector3::new(lean.sin(), 0.0, -lean.cos());
+    let len = 0.2;
+    let mut top = bodies[0].position + Vector3::new(0.0, 0.0, -semi0.z);
+    let mut tops = vec![];
+    for i in 1..=links {
+        let centre = top + dir * (len / 2.0);
+        let mass = 10.0 / i as f64;
+        // A rod-like ellipsoid along `dir` would need rotated axes; use a round-section one along z
+        // with the body rotated so that its z axis lies along `dir`.
+        let mut b = body(&format!("b{i}"), mass, centre, Vector3::new(0.04, 0.04, len / 2.0));
+        b.orientation = UnitQuaternion::rotation_between(&Vector3::new(0.0, 0.0, -1.0), &dir).unwrap();
+        bodies.push(b);
+        tops.push(top);
+        top += dir * len;
+    }
+    let mut joints = vec![];
+    for i in 1..=links {
+        let (kind, r) = if i == 2 { pin_y(k, c) } else { (JointType::Ball, Some(ball(k, c))) };
+        let at = tops[i - 1];
+        let (p, ch) = (&bodies[i - 1], &bodies[i]);
+        joints.push(JointDesc {
+            name: format!("j{i}"),
+            parent: p.name.clone(),
+            child: ch.name.clone(),
+            point_in_parent: p.orientation.inverse() * (at - p.position),
+            point_in_child: ch.orientation.inverse() * (at - ch.position),
+            frame_in_parent: UnitQuaternion::identity(),
+            kind,
+            resistance: r,
+        });
+    }
+    Assembly::new(desc("chain", bodies, joints, vec![pan()], vec![contact("pan", "b0", law, mu)], motion)).unwrap()
+}
+
+fn energy_drift(rec: &Record) -> (f64, f64) {
+    let e0 = rec.energy_j[0];
+    let dev = rec.energy_j.iter().map(|e| (e - e0).abs()).fold(0.0, f64::max);
+    (dev / e0.abs(), dev)
+}
+
+#[test]
+fn energy_is_conserved_without_dissipation() {
+    // Elastic cushion (no damping, no friction), undamped joint springs, no pulse, no settle; the
+    // chain starts 5 mm above the pan, leaning 15 deg, so it drops, bounces and sways.
+    let law = ForceLaw::linear(1e5, 0.0).unwrap();
+    let asm = chain(4, 15f64.to_radians(), 200.0, 0.0, law, 0.0, SeatMotion::stationary(), 0.005);
+    for (method, dt) in [(JointMethod::Impulse, 1e-4), (JointMethod::Multibody, 1e-4)] {
+        let rec = run(&asm, &Settings { settle_damping: 0.0, ..settings(method, dt, 0.0, 0.5) }).unwrap();
+        let (rel, dev) = energy_drift(&rec);
+        let ke_scale = rec.energy_j[0] - rec.energy_j.iter().cloned().fold(f64::INFINITY, f64::min);
+        let sway = rec.cg_m.iter().map(|x| (x - rec.cg_m[0]).norm()).fold(0.0, f64::max);
+        println!(
+            "energy ({method:?}, dt {dt:e}): E0 {:.3} J, max |E - E0| {:.4e} J = {:.4} % of E0; C.G. moved up to {:.1} mm; energy range {:.3} J",
+            rec.energy_j[0],
+            dev,
+            100.0 * rel,
+            sway * 1e3,
+            ke_scale
+        );
+        assert!(sway > 0.01, "the chain must actually move");
+        assert!(rel < 0.005, "{method:?}: drift {:.3} %", 100.0 * rel);
+    }
+}
+
+#[test]
+fn joint_methods_agree_on_a_five_link_chain() {
+    let (t, a) = samples(1e-4, 0.3, half_sine(10.0, 0.1));
+    let motion = SeatMotion::along(UP, t, &a).unwrap();
+    let law = ForceLaw::linear(1e5, 2000.0).unwrap();
+    let asm = chain(4, 10f64.to_radians(), 300.0, 2.0, law, 0.5, motion, 0.0);
+    assert_eq!(asm.desc().bodies.len(), 5);
+    let imp = run(&asm, &settings(JointMethod::Impulse, 1e-4, 0.2, 0.3)).unwrap();
+    let mb = run(&asm, &Settings { record_every: 4, ..settings(JointMethod::Multibody, 2.5e-5, 0.2, 0.3) }).unwrap();
+    assert_eq!(imp.len(), mb.len());
+    let (mut sq, mut peak) = (0.0, 0.0f64);
+    for i in 0..imp.len() {
+        assert!((imp.time_s[i] - mb.time_s[i]).abs() < 1e-12);
+        sq += (imp.cg_m[i] - mb.cg_m[i]).norm_squared();
+        peak = peak.max((mb.cg_m[i] - mb.cg_m[0]).norm());
+    }
+    let rms = (sq / imp.len() as f64).sqrt();
+    println!("joint methods: RMS C.G. difference {:.4} mm = {:.4} % of the peak C.G. excursion {:.2} mm", rms * 1e3, 100.0 * rms / peak, peak * 1e3);
+    assert!(rms / peak < 0.01);
+}
+
+// ---------------------------------------------------------------- determinism, divergence
+
+#[test]
+fn runs_are_bitwise_deterministic_serial_and_parallel() {
+    let asm = occupant16();
+    let s = settings(JointMethod::Impulse, 1e-4, 0.02, 0.03);
+    for method in [JointMethod::Impulse, JointMethod::Multibody] {
+        let s = Settings { method, ..s };
+        let a = run(&asm, &s).unwrap().fingerprint();
+        let b = run(&asm, &s).unwrap().fingerprint();
+        assert_eq!(a, b, "{method:?}: serial runs differ");
+        let par: Vec<Vec<u64>> = (0..2).into_par_iter().map(|_| run(&asm, &s).unwrap().fingerprint()).collect();
+        assert!(par.iter().all(|p| *p == a), "{method:?}: parallel runs differ");
+    }
+}
+
+#[test]
+fn an_unstable_setup_reports_divergence() {
+    // A leaning two-link chain whose joint springs (1e7 N m/rad on rods of ~0.03 kg m^2 about the
+    // joint) oscillate at w ~ 2e4 rad/s: at dt = 1e-3, w dt >> 2, beyond the explicit spring's
+    // stability limit, so the swing grows until |w| > 1000 rad/s.
+    let law = ForceLaw::linear(1e5, 2000.0).unwrap();
+    let asm = chain(2, 0.2, 1e7, 0.0, law, 0.5, SeatMotion::stationary(), 0.0);
+    for method in [JointMethod::Impulse, JointMethod::Multibody] {
+        match run(&asm, &settings(method, 1e-3, 0.1, 0.3)) {
+            Err(Error::Diverged { time_s, location, msg }) => {
+                println!("{method:?}: diverged at {time_s} s in {location}: {msg}");
+                assert!(location.starts_with('b') && time_s < 0.3);
+            }
+            Err(e) => panic!("{method:?}: expected divergence, got {e}"),
+            Ok(_) => panic!("{method:?}: expected divergence, the run completed"),
+        }
+    }
+}
+
+#[test]
+fn invalid_trees_are_rejected() {
+    let b = |n: &str, z: f64| body(n, 1.0, Vector3::new(0.0, 0.0, z), Vector3::repeat(0.05));
+    let bodies = vec![b("a", 0.0), b("b", -0.1), b("c", -0.2)];
+    let j = |p: &str, c: &str, z: f64| joint(&bodies, &format!("{p}{c}"), p, c, Vector3::new(0.0, 0.0, z), JointType::Ball, None);
+    let cases = [
+        (vec![j("a", "b", -0.05), JointDesc { child: "x".into(), ..j("b", "c", -0.15) }], "no body named"),
+        (vec![j("a", "b", -0.05), j("a", "b", -0.05)], "already has parent"),
+        (vec![j("a", "b", -0.05), j("c", "b", -0.15)], "already has parent"),
+        (vec![j("b", "c", -0.15), j("c", "b", -0.15)], "not connected"),
+        (vec![j("a", "b", -0.05)], "not connected"),
+        (vec![j("b", "a", -0.05)], "root"),
+    ];
+    for (joints, want) in cases {
+        let d = desc("tree", bodies.clone(), joints, vec![], vec![], SeatMotion::stationary());
+        let err = Assembly::new(d).unwrap_err();
+        assert!(matches!(err, Error::Invalid { .. }) && err.to_string().contains(want), "{err} (wanted `{want}`)");
+    }
+    let mut gap = joint(&bodies, "ab", "a", "b", Vector3::new(0.0, 0.0, -0.05), JointType::Ball, None);
+    gap.point_in_child.x += 1e-3;
+    let d = desc("tree", bodies[..2].to_vec(), vec![gap], vec![], vec![], SeatMotion::stationary());
+    assert!(Assembly::new(d).unwrap_err().to_string().contains("apart"));
+}
+
+#[test]
+fn seat_motion_integrates_piecewise_linear_acceleration_exactly() {
+    // a = 2 t on [0, 1], then 0: v = t^2, x = t^3 / 3; after: v = 1, x = 1/3 + (t - 1).
+    let m = SeatMotion::along(Vector3::x(), vec![0.0, 0.5, 1.0], &[0.0, 1.0, 2.0]).unwrap();
+    for t in [-0.1, 0.0, 0.25, 0.5, 0.8, 1.0, 1.5] {
+        let s = m.state(t);
+        let (v, x) = if t <= 0.0 { (0.0, 0.0) } else if t < 1.0 { (t * t, t * t * t / 3.0) } else { (1.0, 1.0 / 3.0 + t - 1.0) };
+        assert!((s.velocity.x - v).abs() < 1e-15 && (s.position.x - x).abs() < 1e-15, "t {t}: {s:?}");
+    }
+    assert!(SeatMotion::new(vec![0.0, 1.0], vec![Vector3::zeros(); 2], vec![Vector3::x(), Vector3::zeros()]).is_err());
+}
+
+// ---------------------------------------------------------------- 16-body occupant
+
+/// A seated 16-body tree (pelvis, lumbar, centre and upper torso, neck, head, two legs of three,
+/// two arms of two): 15 joints, 20 contacts (pan, back, floor, body pairs), lap belt and two
+/// shoulder straps. Geometry is plausible, not anthropometric.
+fn occupant16() -> Assembly {
+    let v = Vector3::new;
+    let mut bodies = vec![
+        body("LT", 12.0, v(0.15, 0.0, -0.099), v(0.12, 0.17, 0.10)),
+        body("L", 6.0, v(0.14, 0.0, -0.25), v(0.09, 0.14, 0.06)),
+        body("CT", 8.0, v(0.13, 0.0, -0.36), v(0.09, 0.15, 0.06)),
+        body("UT", 18.0, v(0.13, 0.0, -0.50), v(0.11, 0.18, 0.09)),
+        body("N", 1.2, v(0.13, 0.0, -0.63), v(0.05, 0.05, 0.04)),
+        body("H", 4.5, v(0.14, 0.0, -0.76), v(0.10, 0.08, 0.11)),
+    ];
+    for (side, y) in [("R", 0.1), ("L", -0.1)] {
+        bodies.push(body(&format!("UL{side}"), 9.0, v(0.36, y, -0.08), v(0.21, 0.075, 0.075)));
+        bodies.push(body(&format!("LL{side}"), 3.5, v(0.57, y, 0.15), v(0.055, 0.055, 0.20)));
+        bodies.push(body(&format!("F{side}"), 1.0, v(0.62, y, 0.41), v(0.12, 0.05, 0.04)));
+    }
+    for (side, y) in [("R", 0.24), ("L", -0.24)] {
+        bodies.push(body(&format!("UA{side}"), 2.0, v(0.13, y, -0.42), v(0.05, 0.05, 0.14)));
+        bodies.push(body(&format!("LA{side}"), 1.8, v(0.28, y, -0.28), v(0.15, 0.045, 0.045)));
+    }
+    let (spine, limb) = (ball(60.0, 2.0), ball(20.0, 1.0));
+    let mut joints = vec![];
+    let chain = [("LT", "L", -0.19), ("L", "CT", -0.31), ("CT", "UT", -0.42), ("UT", "N", -0.59), ("N", "H", -0.67)];
+    for (p, c, z) in chain {
+        joints.push(joint(&bodies, &format!("{p}-{c}"), p, c, v(0.135, 0.0, z), JointType::Ball, Some(spine)));
+    }
+    for (side, y, ya) in [("R", 0.1, 0.24), ("L", -0.1, -0.24)] {
+        let n = |s: &str| format!("{s}{side}");
+        let (knee, knee_r) = pin_y(10.0, 0.5);
+        joints.push(joint(&bodies, &n("hip"), "LT", &n("UL"), v(0.15, y, -0.08), JointType::Ball, Some(limb)));
+        joints.push(joint(&bodies, &n("knee"), &n("UL"), &n("LL"), v(0.57, y, -0.08), knee, knee_r));
+        joints.push(joint(&bodies, &n("ankle"), &n("LL"), &n("F"), v(0.57, y, 0.37), JointType::Ball, Some(limb)));
+        let (elbow, elbow_r) = pin_y(10.0, 0.5);
+        joints.push(joint(&bodies, &n("shoulder"), "UT", &n("UA"), v(0.13, ya, -0.56), JointType::Ball, Some(limb)));
+        joints.push(joint(&bodies, &n("elbow"), &n("UA"), &n("LA"), v(0.13, ya, -0.28), elbow, elbow_r));
+    }
+    let planes = vec![pan(), plane("back", v(0.0, 0.0, 0.0), v(1.0, 0.0, 0.0)), plane("floor", v(0.0, 0.0, 0.45), UP)];
+    let soft = || ForceLaw::linear(5e4, 500.0).unwrap();
+    let mut contacts = vec![contact("pan", "LT", ForceLaw::linear(1.8e5, 3000.0).unwrap(), 0.5)];
+    for (p, b) in [("pan", "ULR"), ("pan", "ULL"), ("pan", "LAR"), ("pan", "LAL"), ("back", "LT"), ("back", "L"), ("back", "CT"), ("back", "UT"), ("back", "N"), ("back", "H"), ("floor", "FR"), ("floor", "FL"), ("floor", "LLR"), ("floor", "LLL")] {
+        contacts.push(contact(p, b, soft(), 0.5));
+    }
+    let pair = |a: &str, b: &str| EllipsoidContactDesc {
+        body_a: a.into(),
+        ellipsoid_a: 0,
+        body_b: b.into(),
+        ellipsoid_b: 0,
+        law: ForceLaw::linear(2e4, 200.0).unwrap(),
+        friction: Friction::atb(0.3).unwrap(),
+    };
+    let pairs = vec![pair("UT", "H"), pair("ULR", "LAR"), pair("ULL", "LAL"), pair("UT", "UAR"), pair("UT", "UAL")];
+    let anchors = vec![
+        SeatAnchor { name: "lap R".into(), point: v(0.2, 0.25, -0.02) },
+        SeatAnchor { name: "lap L".into(), point: v(0.2, -0.25, -0.02) },
+        SeatAnchor { name: "shoulder".into(), point: v(-0.05, 0.0, -0.68) },
+    ];
+    let (t, a) = samples(1e-4, 0.2, half_sine(15.0, 0.1));
+    let motion = SeatMotion::along(UP, t, &a).unwrap();
+    let pos = |n: &str| bodies.iter().find(|b| b.name == n).unwrap().position;
+    let seat_pt = |n: &str| anchors.iter().find(|a| a.name == n).unwrap().point;
+    let belt = |name: &str, pts: Vec<BeltPointDesc>| {
+        let xs: Vec<Vector3<f64>> = pts
+            .iter()
+            .map(|p| match p {
+                BeltPointDesc::Seat(a) => seat_pt(a),
+                BeltPointDesc::Body(b, x) => pos(b) + x,
+            })
+            .collect();
+        let law = ForceLaw::linear(25000.0 * 4.4482216152605, 0.0).unwrap();
+        BeltDesc { name: name.into(), points: pts, belt: Belt::new(law, Belt::length(&xs), 0.0).unwrap() }
+    };
+    let (s, bp) = (|a: &str| BeltPointDesc::Seat(a.into()), |b: &str, x: Vector3<f64>| BeltPointDesc::Body(b.into(), x));
+    let belts = vec![
+        belt("lap", vec![s("lap R"), bp("LT", v(0.1, 0.12, 0.0)), bp("LT", v(0.1, -0.12, 0.0)), s("lap L")]),
+        belt("strap R", vec![s("shoulder"), bp("UT", v(0.0, 0.09, -0.09)), bp("UT", v(0.1, 0.06, 0.0)), bp("LT", v(0.1, 0.04, 0.0))]),
+        belt("strap L", vec![s("shoulder"), bp("UT", v(0.0, -0.09, -0.09)), bp("UT", v(0.1, -0.06, 0.0)), bp("LT", v(0.1, -0.04, 0.0))]),
+    ];
+    let _ = &mut bodies;
+    Assembly::new(AssemblyDesc {
+        name: "occupant16".into(),
+        bodies,
+        joints,
+        seat: SeatDesc { planes, anchors },
+        plane_contacts: contacts,
+        ellipsoid_contacts: pairs,
+        belts,
+        motion,
+        gravity: Vector3::new(0.0, 0.0, G),
+    })
+    .unwrap()
+}
+
+#[test]
+fn occupant16_runs_through_a_pulse() {
+    let asm = occupant16();
+    let d = asm.desc();
+    assert_eq!((d.bodies.len(), d.joints.len(), d.plane_contacts.len() + d.ellipsoid_contacts.len(), d.belts.len()), (16, 15, 20, 3));
+    let rec = run(&asm, &settings(JointMethod::Impulse, 1e-4, 0.3, 0.2)).unwrap();
+    let dz = rec.cg_m.iter().map(|x| x.z - rec.cg_m[0].z).fold(0.0, f64::max);
+    let pan_peak = rec.plane_force_n[0].iter().map(|f| -f.z).fold(0.0, f64::max);
+    let lap_peak = rec.belt_tension_n[0].iter().cloned().fold(0.0, f64::max);
+    println!("occupant16: C.G. down {:.1} mm, pan force peak {:.0} N, lap belt peak {:.0} N", dz * 1e3, pan_peak, lap_peak);
+    assert!(dz > 0.0 && pan_peak > asm.total_mass() * G);
+}
+
+#[test]
+#[ignore]
+fn per_step_time_occupant16() {
+    let asm = occupant16();
+    for method in [JointMethod::Impulse, JointMethod::Multibody] {
+        let s = settings(method, 1e-4, 0.1, 0.2);
+        let steps = ((s.settle_s + s.duration_s) / s.dt).round() + 1.0;
+        let t0 = std::time::Instant::now();
+        run(&asm, &s).unwrap();
+        let us = t0.elapsed().as_secs_f64() / steps * 1e6;
+        println!("per step ({method:?}, 16 bodies, 15 joints, 20 contacts, 3 belts, dt 1e-4): {us:.1} us");
+    }
+}
+
+#[allow(dead_code)]
+fn unit(v: Vector3<f64>) -> Unit<Vector3<f64>> {
+    Unit::new_normalize(v)
+}
