@@ -152,8 +152,9 @@ fn acceptance_a_one_body_matches_lumped_linear_model() {
     let f_min = lumped.cg_disp_m.iter().zip(&lumped.cg_vel_m_per_s).map(|(x, v)| K * (M * G / K - x) - c * v).fold(f64::INFINITY, f64::min);
     assert!(f_min > 0.0, "oracle invalid: the lumped cushion force goes negative ({f_min} N)");
     let peak = lumped.cg_disp_m.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    for method in [JointMethod::Impulse, JointMethod::Multibody] {
-        let rec = run(&asm, &settings(method, 1e-4, 0.2, t_end)).unwrap();
+    // dt 5e-5, recorded every 2 steps, shows the first-order convergence of the integrator.
+    for (method, dt, every) in [(JointMethod::Impulse, 1e-4, 1), (JointMethod::Multibody, 1e-4, 1), (JointMethod::Impulse, 5e-5, 2)] {
+        let rec = run(&asm, &Settings { record_every: every, ..settings(method, dt, 0.2, t_end) }).unwrap();
         assert_eq!(rec.len(), t.len());
         let z0 = rec.cg_m[0].z;
         let err = rec
@@ -166,7 +167,7 @@ fn acceptance_a_one_body_matches_lumped_linear_model() {
                 ((x.z - z0) - (-l)).abs()
             })
             .fold(0.0, f64::max);
-        println!("acceptance A ({method:?}, dt 1e-4): peak {:.4} mm, max |diff| {:.4} mm = {:.4} % of peak", peak * 1e3, err * 1e3, 100.0 * err / peak);
+        println!("acceptance A ({method:?}, dt {dt:e}): peak {:.4} mm, max |diff| {:.4} mm = {:.4} % of peak", peak * 1e3, err * 1e3, 100.0 * err / peak);
         assert!(err / peak < 0.005, "{method:?}: {:.3} % of peak", 100.0 * err / peak);
     }
 }
@@ -175,7 +176,8 @@ fn acceptance_a_one_body_matches_lumped_linear_model() {
 
 /// A chain standing on the pan: an ellipsoidal "pelvis" root plus `links` rods leaning forward by
 /// `lean` rad, ball joints (the second one a pin about y) with springs `k` [N m/rad] and viscous
-/// damping `c`; cushion law `law`, friction `mu`.
+/// damping `c`; cushion law `law`, friction `mu`; the root starts `drop` [m] above the pan.
+#[allow(clippy::too_many_arguments)]
 fn chain(links: usize, lean: f64, k: f64, c: f64, law: ForceLaw, mu: f64, motion: SeatMotion, drop: f64) -> Assembly {
     let (semi0, m0) = (Vector3::new(0.15, 0.15, 0.08), 20.0);
     let mut bodies = vec![body("b0", m0, Vector3::new(0.0, 0.0, -semi0.z - drop), semi0)];
@@ -213,33 +215,37 @@ fn chain(links: usize, lean: f64, k: f64, c: f64, law: ForceLaw, mu: f64, motion
     Assembly::new(desc("chain", bodies, joints, vec![pan()], vec![contact("pan", "b0", law, mu)], motion)).unwrap()
 }
 
-fn energy_drift(rec: &Record) -> (f64, f64) {
+/// Largest `|E(t) - E(0)|` [J], relative to `|E(0)|` (which depends on the potential's zero, here
+/// the inertial origin) and to the largest kinetic energy of the run (reference-free).
+fn energy_drift(rec: &Record) -> (f64, f64, f64) {
     let e0 = rec.energy_j[0];
     let dev = rec.energy_j.iter().map(|e| (e - e0).abs()).fold(0.0, f64::max);
-    (dev / e0.abs(), dev)
+    let ke_max = rec.kinetic_energy_j.iter().cloned().fold(0.0, f64::max);
+    (dev, dev / e0.abs(), dev / ke_max)
 }
 
 #[test]
 fn energy_is_conserved_without_dissipation() {
     // Elastic cushion (no damping, no friction), undamped joint springs, no pulse, no settle; the
-    // chain starts 5 mm above the pan, leaning 15 deg, so it drops, bounces and sways.
+    // 5-body chain starts 5 mm above the pan, leaning 15 deg, so it drops, bounces and sways.
     let law = ForceLaw::linear(1e5, 0.0).unwrap();
     let asm = chain(4, 15f64.to_radians(), 200.0, 0.0, law, 0.0, SeatMotion::stationary(), 0.005);
     for (method, dt) in [(JointMethod::Impulse, 1e-4), (JointMethod::Multibody, 1e-4)] {
         let rec = run(&asm, &Settings { settle_damping: 0.0, ..settings(method, dt, 0.0, 0.5) }).unwrap();
-        let (rel, dev) = energy_drift(&rec);
-        let ke_scale = rec.energy_j[0] - rec.energy_j.iter().cloned().fold(f64::INFINITY, f64::min);
-        let sway = rec.cg_m.iter().map(|x| (x - rec.cg_m[0]).norm()).fold(0.0, f64::max);
+        let (dev, rel_e0, rel_ke) = energy_drift(&rec);
+        let ke_max = rec.kinetic_energy_j.iter().cloned().fold(0.0, f64::max);
+        let t_max = rec.joint_torque_nm.iter().flatten().map(|t| t.norm()).fold(0.0, f64::max);
         println!(
-            "energy ({method:?}, dt {dt:e}): E0 {:.3} J, max |E - E0| {:.4e} J = {:.4} % of E0; C.G. moved up to {:.1} mm; energy range {:.3} J",
+            "energy ({method:?}, dt {dt:e}, 0.5 s): E0 {:.3} J, max |E - E0| {:.3e} J = {:.4} % of E0 = {:.4} % of max KE ({:.3} J); max joint torque {:.1} N m",
             rec.energy_j[0],
             dev,
-            100.0 * rel,
-            sway * 1e3,
-            ke_scale
+            100.0 * rel_e0,
+            100.0 * rel_ke,
+            ke_max,
+            t_max
         );
-        assert!(sway > 0.01, "the chain must actually move");
-        assert!(rel < 0.005, "{method:?}: drift {:.3} %", 100.0 * rel);
+        assert!(ke_max > 1.0 && t_max > 1.0, "the chain must actually move and bend");
+        assert!(rel_e0 < 0.005 && rel_ke < 0.005, "{method:?}: drift {:.3} % of E0, {:.3} % of max KE", 100.0 * rel_e0, 100.0 * rel_ke);
     }
 }
 
@@ -461,4 +467,63 @@ fn per_step_time_occupant16() {
 #[allow(dead_code)]
 fn unit(v: Vector3<f64>) -> Unit<Vector3<f64>> {
     Unit::new_normalize(v)
+}
+
+// ---------------------------------------------------------------- friction and belts
+
+#[test]
+fn sliding_on_an_inclined_pan_follows_coulomb_friction() {
+    // Gravity tilted by 30 deg in the seat's x-z plane (a reclined pan). A sphere sliding with
+    // mu = 0.1 keeps slipping (slip acceleration g (sin - 3.5 mu cos) > 0 for a solid sphere), so its
+    // C.G. accelerates at exactly g (sin(th) - mu cos(th)) once past the friction ramp-in speed.
+    let (th, mu) = (30f64.to_radians(), 0.1);
+    let (k, m) = (1.8e5, 80.0);
+    let b = body("ball", m, Vector3::new(0.0, 0.0, -(R - m * G * th.cos() / k)), Vector3::repeat(R));
+    let law = ForceLaw::linear(k, 2.0 * (k * m).sqrt()).unwrap();
+    let mut d = desc("incline", vec![b], vec![], vec![pan()], vec![contact("pan", "ball", law, mu)], SeatMotion::stationary());
+    d.gravity = G * Vector3::new(th.sin(), 0.0, th.cos());
+    let rec = run(&Assembly::new(d).unwrap(), &Settings { settle_damping: 0.0, ..settings(JointMethod::Impulse, 1e-4, 0.0, 0.3) }).unwrap();
+    let (i1, i2) = (1000, 3000);
+    let a = (rec.cg_vel_m_s[i2].x - rec.cg_vel_m_s[i1].x) / (rec.time_s[i2] - rec.time_s[i1]);
+    let want = G * (th.sin() - mu * th.cos());
+    let f = rec.plane_force_n[0][i2];
+    println!("incline: a {a:.6} m/s^2 (want {want:.6}), pan force {f:?} N (want x {:.3}, z {:.3})", -mu * m * G * th.cos(), -m * G * th.cos());
+    assert!((a / want - 1.0).abs() < 1e-3);
+    assert!((f.x / (-mu * m * G * th.cos()) - 1.0).abs() < 1e-3 && (f.z / (-m * G * th.cos()) - 1.0).abs() < 1e-3);
+}
+
+#[test]
+fn a_body_hanging_in_a_v_belt_carries_its_weight() {
+    // A 10 kg sphere hangs from a belt routed anchor - body point - anchor. Settled, the tension is
+    // m g / (2 cos a), a the angle of each belt half to the vertical; then the seat accelerates
+    // upward at 5 g (ramped in over 0.2 s) and the tension rises to 6 m g / (2 cos a).
+    let (m, r) = (10.0, 0.1);
+    let b = body("load", m, Vector3::zeros(), Vector3::repeat(r));
+    let anchors = vec![
+        SeatAnchor { name: "R".into(), point: Vector3::new(0.0, 0.3, -0.5) },
+        SeatAnchor { name: "L".into(), point: Vector3::new(0.0, -0.3, -0.5) },
+    ];
+    let top = Vector3::new(0.0, 0.0, -r);
+    let l0 = 2.0 * (anchors[0].point - top).norm();
+    let law = ForceLaw::linear(1e5, 0.0).unwrap();
+    let points = vec![BeltPointDesc::Seat("R".into()), BeltPointDesc::Body("load".into(), top), BeltPointDesc::Seat("L".into())];
+    let (t, a) = samples(1e-3, 0.6, |t| 5.0 * G * (t / 0.2).min(1.0));
+    let mut d = desc("hang", vec![b], vec![], vec![], vec![], SeatMotion::along(UP, t, &a).unwrap());
+    d.seat.anchors = anchors;
+    d.belts = vec![BeltDesc { name: "v".into(), points, belt: Belt::new(law, l0, 0.0).unwrap() }];
+    let rec = run(&Assembly::new(d).unwrap(), &settings(JointMethod::Impulse, 1e-4, 1.0, 0.6)).unwrap();
+    let tension = |i: usize| {
+        let p = rec.cg_m[i] + top;
+        let half = Vector3::new(0.0, 0.3, -0.5) - p;
+        m * G / (2.0 * (-half.z / half.norm()))
+    };
+    let t0 = rec.belt_tension_n[0][0];
+    println!("v belt: settled tension {t0:.4} N (want {:.4})", tension(0));
+    assert!((t0 / tension(0) - 1.0).abs() < 1e-4);
+    let n = rec.len();
+    let hold: Vec<usize> = (n - 2000..n).collect();
+    let mean = hold.iter().map(|&i| rec.belt_tension_n[0][i]).sum::<f64>() / hold.len() as f64;
+    let want = 6.0 * hold.iter().map(|&i| tension(i)).sum::<f64>() / hold.len() as f64;
+    println!("v belt: mean tension at 5 g {mean:.2} N (want {want:.2})");
+    assert!((mean / want - 1.0).abs() < 0.01);
 }

@@ -283,10 +283,11 @@ impl Assembly {
             let (bp, bc) = (&desc.bodies[p], &desc.bodies[c]);
             let xp = bp.position + bp.orientation * jd.point_in_parent;
             let xc = bc.position + bc.orientation * jd.point_in_child;
-            if !((xp - xc).norm() <= JOINT_GAP_TOL) {
+            let gap = (xp - xc).norm();
+            if gap.is_nan() || gap > JOINT_GAP_TOL {
                 return Err(bad(
                     f("point_in_child"),
-                    format!("joint `{}` points are {:.3e} m apart in the initial posture", jd.name, (xp - xc).norm()),
+                    format!("joint `{}` points are {gap:.3e} m apart in the initial posture", jd.name),
                 ));
             }
             validate_resistance(jd).map_err(|m| bad(f("resistance"), m))?;

@@ -97,7 +97,9 @@ fn record_sample(a: &Assembly, s: &State, r: &mut Record) {
     for (col, t) in r.joint_torque_nm.iter_mut().zip(&s.joint_torque) {
         col.push(*t);
     }
-    r.energy_j.push(stages::body_energy(a, s) + s.elastic_energy);
+    let (ke, pe) = stages::body_energy(a, s);
+    r.kinetic_energy_j.push(ke);
+    r.energy_j.push(ke + pe + s.elastic_energy);
 }
 
 /// Run `assembly` with `settings`: settle from `t = -settle_s` (rounded to whole steps), then the

@@ -33,6 +33,8 @@ pub struct Record {
     /// gravitational potential `-sum m_i g . x_i` (inertial frame, zero at the inertial origin) plus
     /// the elastic energy of the springs (see [`super::energy`]).
     pub energy_j: Vec<f64>,
+    /// The kinetic part of `energy_j` [J] (translation + rotation of every body, inertial frame).
+    pub kinetic_energy_j: Vec<f64>,
 }
 
 impl Record {
@@ -53,7 +55,7 @@ impl Record {
         let mut out = Vec::new();
         let v3 = |out: &mut Vec<u64>, v: &Vector3<f64>| out.extend(v.iter().map(|x| x.to_bits()));
         out.extend(self.time_s.iter().map(|x| x.to_bits()));
-        out.extend(self.energy_j.iter().map(|x| x.to_bits()));
+        out.extend(self.energy_j.iter().chain(&self.kinetic_energy_j).map(|x| x.to_bits()));
         for v in self.cg_m.iter().chain(&self.cg_vel_m_s) {
             v3(&mut out, v);
         }

@@ -229,16 +229,13 @@ pub fn apply_forces(world: &mut World, s: &State) {
     }
 }
 
-/// Kinetic plus gravitational potential energy of the bodies [J], inertial frame.
-pub fn body_energy(a: &Assembly, s: &State) -> f64 {
+/// Kinetic energy (translation + rotation) and gravitational potential energy `-sum m_i g . x_i`
+/// of the bodies [J], inertial frame.
+pub fn body_energy(a: &Assembly, s: &State) -> (f64, f64) {
     let d = a.desc();
-    d.bodies
-        .iter()
-        .zip(&s.bodies)
-        .map(|(b, k)| {
-            let w_p = (k.rotation * b.principal_axes).inverse_transform_vector(&k.omega);
-            0.5 * b.mass * k.velocity.norm_squared() + 0.5 * w_p.dot(&b.principal_inertia.component_mul(&w_p))
-                - b.mass * d.gravity.dot(&k.position)
-        })
-        .sum()
+    d.bodies.iter().zip(&s.bodies).fold((0.0, 0.0), |(ke, pe), (b, k)| {
+        let w_p = (k.rotation * b.principal_axes).inverse_transform_vector(&k.omega);
+        let ke_b = 0.5 * b.mass * k.velocity.norm_squared() + 0.5 * w_p.dot(&b.principal_inertia.component_mul(&w_p));
+        (ke + ke_b, pe - b.mass * d.gravity.dot(&k.position))
+    })
 }

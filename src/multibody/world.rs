@@ -95,13 +95,16 @@ impl World {
     /// stepping by `dt` [s] with `pgs_iterations` internal PGS iterations (impulse joints).
     pub fn new(assembly: &Assembly, method: JointMethod, dt: f64, pgs_iterations: usize) -> Self {
         let desc = assembly.desc();
-        let mut params = IntegrationParameters::default();
-        params.dt = dt;
-        // One substep: user forces are held constant over the step (NOTES §3).
-        params.num_solver_iterations = 1;
-        params.num_internal_pgs_iterations = pgs_iterations.max(1);
-        params.normalized_max_linear_velocity = f64::MAX;
-        params.max_ccd_substeps = 0;
+        let params = IntegrationParameters {
+            dt,
+            // One substep: user forces are held constant over the step (NOTES §3).
+            num_solver_iterations: 1,
+            num_internal_pgs_iterations: pgs_iterations.max(1),
+            // No silent velocity clamp and no CCD (there are no colliders).
+            normalized_max_linear_velocity: f64::MAX,
+            max_ccd_substeps: 0,
+            ..IntegrationParameters::default()
+        };
         let mut bodies = RigidBodySet::new();
         let handles: Vec<_> = desc
             .bodies
