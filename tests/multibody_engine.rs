@@ -266,6 +266,9 @@ fn joint_methods_agree_on_a_five_link_chain() {
         peak = peak.max((mb.cg_m[i] - mb.cg_m[0]).norm());
     }
     let rms = (sq / imp.len() as f64).sqrt();
+    let gap = |r: &Record| r.max_joint_gap_m.iter().cloned().fold(0.0, f64::max);
+    println!("joint gaps: impulse {:.2e} m, multibody {:.2e} m (largest over joints and time)", gap(&imp), gap(&mb));
+    assert!(gap(&mb) < 1e-9 && gap(&imp) < 1e-4);
     println!("joint methods: RMS C.G. difference {:.4} mm = {:.4} % of the peak C.G. excursion {:.2} mm", rms * 1e3, 100.0 * rms / peak, peak * 1e3);
     assert!(rms / peak < 0.01);
 }
@@ -446,7 +449,8 @@ fn occupant16_runs_through_a_pulse() {
     let dz = rec.cg_m.iter().map(|x| x.z - rec.cg_m[0].z).fold(0.0, f64::max);
     let pan_peak = rec.plane_force_n[0].iter().map(|f| -f.z).fold(0.0, f64::max);
     let lap_peak = rec.belt_tension_n[0].iter().cloned().fold(0.0, f64::max);
-    println!("occupant16: C.G. down {:.1} mm, pan force peak {:.0} N, lap belt peak {:.0} N", dz * 1e3, pan_peak, lap_peak);
+    let gap = rec.max_joint_gap_m.iter().cloned().fold(0.0, f64::max);
+    println!("occupant16: C.G. down {:.1} mm, pan force peak {:.0} N, lap belt peak {:.0} N, impulse joint gap up to {gap:.2e} m", dz * 1e3, pan_peak, lap_peak);
     assert!(dz > 0.0 && pan_peak > asm.total_mass() * G);
 }
 

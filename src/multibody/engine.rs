@@ -100,6 +100,10 @@ fn record_sample(a: &Assembly, s: &State, r: &mut Record) {
     let (ke, pe) = stages::body_energy(a, s);
     r.kinetic_energy_j.push(ke);
     r.energy_j.push(ke + pe + s.elastic_energy);
+    let gap = d.joints.iter().zip(a.joints()).map(|(jd, j)| {
+        (s.bodies[j.parent].point(&jd.point_in_parent) - s.bodies[j.child].point(&jd.point_in_child)).norm()
+    });
+    r.max_joint_gap_m.push(gap.fold(0.0, f64::max));
 }
 
 /// Run `assembly` with `settings`: settle from `t = -settle_s` (rounded to whole steps), then the

@@ -35,6 +35,9 @@ pub struct Record {
     pub energy_j: Vec<f64>,
     /// The kinetic part of `energy_j` [J] (translation + rotation of every body, inertial frame).
     pub kinetic_energy_j: Vec<f64>,
+    /// Largest joint gap [m]: distance between a joint's point on the parent and on the child,
+    /// maximised over joints (a diagnostic of the joint method; 0 when there are no joints).
+    pub max_joint_gap_m: Vec<f64>,
 }
 
 impl Record {
@@ -55,7 +58,7 @@ impl Record {
         let mut out = Vec::new();
         let v3 = |out: &mut Vec<u64>, v: &Vector3<f64>| out.extend(v.iter().map(|x| x.to_bits()));
         out.extend(self.time_s.iter().map(|x| x.to_bits()));
-        out.extend(self.energy_j.iter().chain(&self.kinetic_energy_j).map(|x| x.to_bits()));
+        out.extend(self.energy_j.iter().chain(&self.kinetic_energy_j).chain(&self.max_joint_gap_m).map(|x| x.to_bits()));
         for v in self.cg_m.iter().chain(&self.cg_vel_m_s) {
             v3(&mut out, v);
         }

@@ -107,6 +107,10 @@ fn ellipsoid_at(k: &super::world::BodyKinematics, e: &super::assembly::ContactEl
 /// [`Stage::Contacts`]. The penetration rate is the approach speed along the normal of the body's
 /// material point at the deepest point (exact derivative of the penetration); friction acts on the
 /// sliding velocity at the point of force application.
+///
+/// Accuracy: velocities at t are symplectic Euler's, which lag half a step, so every damping and
+/// friction term is first-order accurate in `dt` (spring terms see exact positions). The lumped
+/// acceptance test shows it: its error halves when `dt` halves.
 pub fn contacts(a: &Assembly, s: &mut State) {
     let d = a.desc();
     for (k, pc) in d.plane_contacts.iter().enumerate() {
