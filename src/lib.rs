@@ -16,6 +16,7 @@ pub mod paper;
 pub mod plot;
 pub mod reduce;
 pub mod ron_io;
+pub mod scenario;
 pub mod testdata;
 pub mod units;
 

@@ -48,6 +48,7 @@ fn joint(bodies: &[BodyDesc], name: &str, parent: &str, child: &str, at: Vector3
         point_in_parent: at - pos(parent),
         point_in_child: at - pos(child),
         frame_in_parent: UnitQuaternion::identity(),
+        frame_in_child: None,
         kind,
         resistance: r,
     }
@@ -65,7 +66,7 @@ fn pin_y(k: f64, c: f64) -> (JointType, Option<JointResistance>) {
 }
 
 fn plane(name: &str, point: Vector3<f64>, normal: Vector3<f64>) -> SeatPlane {
-    SeatPlane { name: name.into(), plane: Plane::infinite(point, normal).unwrap() }
+    SeatPlane { name: name.into(), plane: Plane::infinite(point, normal).unwrap(), inertial: false }
 }
 
 /// Seat pan: the plane z = 0, occupant above it (normal -z, ATB z down).
@@ -208,6 +209,7 @@ fn chain(links: usize, lean: f64, k: f64, c: f64, law: ForceLaw, mu: f64, motion
             point_in_parent: p.orientation.inverse() * (at - p.position),
             point_in_child: ch.orientation.inverse() * (at - ch.position),
             frame_in_parent: UnitQuaternion::identity(),
+            frame_in_child: None,
             kind,
             resistance: r,
         });

@@ -7,3 +7,4 @@ pub mod lumped_cmd;
 pub mod paper_cmd;
 pub mod pulse_input;
 pub mod reduce_cmd;
+pub mod simulate_cmd;

@@ -79,6 +79,12 @@ pub struct JointDesc {
     /// from it). The child's joint frame is the same frame in the initial posture: **the initial
     /// posture is the neutral posture** of the joint springs.
     pub frame_in_parent: UnitQuaternion<f64>,
+    /// Orientation of the child's joint frame relative to the child's body frame (joint frame to child
+    /// frame). `None`: derived so that the two joint frames coincide in the initial posture (the initial
+    /// posture is the springs' neutral). `Some`: as given (ATB semantics: the springs' neutral is where
+    /// the two joint frames coincide, which need not be the initial posture); a pin joint's two hinge
+    /// axes must then coincide in the initial posture (within 1e-6 rad).
+    pub frame_in_child: Option<UnitQuaternion<f64>>,
     /// Ball or pin.
     pub kind: JointType,
     /// Resistance torques (springs, stops, damping), or `None` for a free joint. Its kind must match
@@ -93,6 +99,9 @@ pub struct SeatPlane {
     pub name: String,
     /// The plane in the seat frame [m]; its normal points to the occupant's side.
     pub plane: Plane,
+    /// True when the plane is fixed in the inertial (aircraft) frame instead of the seat (floor,
+    /// rudder pedals): it stays where the seat was at t = 0 while the seat moves away.
+    pub inertial: bool,
 }
 
 /// A named belt anchor fixed in the seat.
@@ -291,7 +300,22 @@ impl Assembly {
                 ));
             }
             validate_resistance(jd).map_err(|m| bad(f("resistance"), m))?;
-            let frame_in_child = bc.orientation.inverse() * bp.orientation * jd.frame_in_parent;
+            let derived = bc.orientation.inverse() * bp.orientation * jd.frame_in_parent;
+            let frame_in_child = match jd.frame_in_child {
+                None => derived,
+                Some(given) => {
+                    if let JointType::Pin { axis } = jd.kind {
+                        // both hinge axes in the seat frame
+                        let ap = bp.orientation * jd.frame_in_parent * axis.into_inner();
+                        let ac = bc.orientation * given * axis.into_inner();
+                        let mis = ap.cross(&ac).norm();
+                        if !(mis <= 1e-6) {
+                            return Err(bad(f("frame_in_child"), format!("joint `{}`: the pin axes of parent and child differ by {:.3e} rad in the initial posture", jd.name, mis.asin())));
+                        }
+                    }
+                    given
+                }
+            };
             joints.push(Joint { parent: p, child: c, frame_in_child });
         }
         let joint_order = tree_order(&joints, desc.bodies.len())

@@ -28,6 +28,9 @@ pub struct Settings {
     pub record_every: usize,
     /// rapier internal PGS iterations (impulse joints: 4 cuts joint gaps about 5x; NOTES §3), >= 1.
     pub pgs_iterations: usize,
+    /// Also record every body's kinematics and applied loads (for joint loads and segment
+    /// accelerations in post-processing).
+    pub record_bodies: bool,
 }
 
 impl Default for Settings {
@@ -41,6 +44,7 @@ impl Default for Settings {
             duration_s: 0.3,
             record_every: 1,
             pgs_iterations: 4,
+            record_bodies: false,
         }
     }
 }
@@ -77,7 +81,20 @@ fn empty_record(a: &Assembly) -> Record {
     }
 }
 
-fn record_sample(a: &Assembly, s: &State, r: &mut Record) {
+fn record_sample(a: &Assembly, s: &State, r: &mut Record, bodies: bool) {
+    if bodies {
+        if r.bodies.is_empty() {
+            let n = s.bodies.len();
+            r.bodies = vec![Vec::new(); n];
+            r.applied_force_n = vec![Vec::new(); n];
+            r.applied_torque_nm = vec![Vec::new(); n];
+        }
+        for i in 0..s.bodies.len() {
+            r.bodies[i].push(s.bodies[i]);
+            r.applied_force_n[i].push(s.force[i]);
+            r.applied_torque_nm[i].push(s.torque[i]);
+        }
+    }
     let d = a.desc();
     let m = a.total_mass();
     let (mut x, mut v) = (Vector3::zeros(), Vector3::zeros());
@@ -141,7 +158,7 @@ pub fn run(assembly: &Assembly, settings: &Settings) -> Result<Record> {
                 Stage::SettleDamping => stages::settle_damping(assembly, &mut s, settings.settle_damping),
                 Stage::Record => {
                     if n >= 0 && n % settings.record_every as i64 == 0 {
-                        record_sample(assembly, &s, &mut record);
+                        record_sample(assembly, &s, &mut record, settings.record_bodies);
                     }
                 }
                 Stage::ApplyForces => stages::apply_forces(&mut world, &s),

@@ -35,6 +35,16 @@ pub struct Record {
     pub energy_j: Vec<f64>,
     /// The kinetic part of `energy_j` [J] (translation + rotation of every body, inertial frame).
     pub kinetic_energy_j: Vec<f64>,
+    /// Per body (when [`super::Settings::record_bodies`] is set): pose and velocity at each sample,
+    /// inertial frame (position of the C.G. [m], rotation body -> inertial, velocity [m/s], angular
+    /// velocity [rad/s]); empty otherwise.
+    pub bodies: Vec<Vec<super::world::BodyKinematics>>,
+    /// Per body (with `record_bodies`): total force applied by egress's force stages (contacts, belts,
+    /// settle damping; not gravity, not joint constraints), inertial frame [N].
+    pub applied_force_n: Vec<Vec<Vector3<f64>>>,
+    /// Per body (with `record_bodies`): total torque about the C.G. applied by egress's force stages
+    /// (including joint resistance torques), inertial frame [N m].
+    pub applied_torque_nm: Vec<Vec<Vector3<f64>>>,
     /// Largest joint gap [m]: distance between a joint's point on the parent and on the child,
     /// maximised over joints (a diagnostic of the joint method; 0 when there are no joints).
     pub max_joint_gap_m: Vec<f64>,

@@ -90,7 +90,8 @@ pub fn divergence_check(a: &Assembly, s: &State) -> Result<()> {
     Ok(())
 }
 
-/// The seat plane `p` (seat frame) in the inertial frame, for a seat displaced by `offset` [m].
+/// The plane `p` (seat frame at t = 0) in the inertial frame, displaced by `offset` [m] (the seat's
+/// displacement for seat planes, zero for inertial ones).
 fn plane_at(p: &Plane, offset: &Vector3<f64>) -> Plane {
     Plane {
         point: p.point + offset,
@@ -115,7 +116,9 @@ pub fn contacts(a: &Assembly, s: &mut State) {
     let d = a.desc();
     for (k, pc) in d.plane_contacts.iter().enumerate() {
         let (p, b) = a.plane_contacts()[k];
-        let plane = plane_at(&d.seat.planes[p].plane, &s.seat.position);
+        let sp = &d.seat.planes[p];
+        let (offset, v_plane) = if sp.inertial { (Vector3::zeros(), Vector3::zeros()) } else { (s.seat.position, s.seat.velocity) };
+        let plane = plane_at(&sp.plane, &offset);
         let kin = s.bodies[b];
         let ell = ellipsoid_at(&kin, &d.bodies[b].ellipsoids[pc.ellipsoid]);
         let Some(pen) = plane_ellipsoid(&plane, &ell, pc.rho) else {
@@ -123,9 +126,9 @@ pub fn contacts(a: &Assembly, s: &mut State) {
             continue;
         };
         let n = pen.normal.into_inner();
-        let rate = -n.dot(&(kin.velocity_at(&pen.deepest) - s.seat.velocity));
+        let rate = -n.dot(&(kin.velocity_at(&pen.deepest) - v_plane));
         let fn_ = pc.law.step(&mut s.plane_contacts[k], pen.depth, rate);
-        let v_rel = kin.velocity_at(&pen.point) - s.seat.velocity;
+        let v_rel = kin.velocity_at(&pen.point) - v_plane;
         let f = fn_ * n + pc.friction.force(fn_, &(v_rel - n * n.dot(&v_rel)));
         s.add_force_at(b, &f, &pen.point);
         s.plane_force[p] += f;

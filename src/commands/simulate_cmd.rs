@@ -1,0 +1,224 @@
+//! `egress simulate`: the multibody occupant in a seat on a pulse (default: GEBOD 50th male in the
+//! ACES II seat on its deck pulse).
+
+use std::path::PathBuf;
+
+use super::fit_cmd::{print_table, ModelArg};
+use crate::fit::{fit, FitOptions, FitSeries, ModelKind};
+use crate::output::{write_atomic, write_json};
+use crate::paper::pulse::TowerStats;
+use crate::plot::{draw, Chart, Line};
+use crate::ron_io::parse_ron;
+use crate::scenario::{simulate, Method, PulseChoice, ScenarioSpec, Simulation};
+use crate::testdata::cg_csv;
+use crate::units::{G, INCH};
+use crate::{Error, Result};
+
+/// Arguments of `egress simulate`.
+#[derive(clap::Args, Debug)]
+#[command(after_help = "Examples:\n  egress simulate\n  egress simulate --occupant atb-95m --seat tower --tower 15.5,45.5,0.170,0.169 --fit bilinear\n  egress simulate --set belt_slack_in=1.0 --set cushion_scale=0.5 --out out/whatif\n  egress simulate --scenario my_run.ron\n\n--set keys: dt_s, duration_s, settle_s, settle_damping_per_s, method (impulse|multibody), joint_neutral (deck|posture),\n  belt_slack_m, belt_slack_in, cushion_scale, segment_contacts (true|false), pulse (seat|none), pitch.<SEGMENT>_deg")]
+pub struct SimulateArgs {
+    /// Scenario file (RON); flags below override it.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Occupant: gebod-50m, atb-95m, hybrid3-50m, or a RON file.
+    #[arg(long)]
+    pub occupant: Option<String>,
+    /// Seat: aces2, tower, or a RON file.
+    #[arg(long)]
+    pub seat: Option<String>,
+    /// Pulse CSV (`time[s]`, `seat_accel[g]`) along the seat's rail axis.
+    #[arg(long, conflicts_with = "tower")]
+    pub pulse: Option<PathBuf>,
+    /// Tower pulse from Table 1 statistics: peak [g], max velocity [ft/s], its time [s], thrust end [s].
+    #[arg(long, value_delimiter = ',')]
+    pub tower: Option<Vec<f64>>,
+    /// Time step [s].
+    #[arg(long)]
+    pub dt: Option<f64>,
+    /// Duration after the pulse start [s].
+    #[arg(long)]
+    pub duration: Option<f64>,
+    /// Joint method.
+    #[arg(long, value_parser = ["impulse", "multibody"])]
+    pub method: Option<String>,
+    /// Override any scenario value: `--set key=value` (repeatable; keys below).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Output folder.
+    #[arg(long, default_value = "out/simulate")]
+    pub out: PathBuf,
+    /// Fit the lumped model to the resulting C.G. displacement.
+    #[arg(long, value_enum)]
+    pub fit: Option<ModelArg>,
+    /// Print the summary as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl SimulateArgs {
+    /// The scenario these arguments describe.
+    pub fn spec(&self) -> Result<(ScenarioSpec, String)> {
+        let (mut spec, src) = match &self.scenario {
+            Some(p) => {
+                let text = std::fs::read_to_string(p).map_err(|e| Error::io(p, e))?;
+                (parse_ron::<ScenarioSpec>(&p.display().to_string(), &text)?, p.display().to_string())
+            }
+            None => (ScenarioSpec::default_for("gebod-50m", "aces2"), "command line".to_string()),
+        };
+        if let Some(o) = &self.occupant {
+            spec.occupant = o.clone();
+        }
+        if let Some(s) = &self.seat {
+            spec.seat = s.clone();
+        }
+        if let Some(p) = &self.pulse {
+            spec.pulse = PulseChoice::Csv(p.display().to_string());
+        }
+        if let Some(v) = &self.tower {
+            if v.len() != 4 {
+                return Err(Error::input("--tower", format!("needs 4 comma-separated numbers, got {}", v.len())));
+            }
+            spec.pulse = PulseChoice::Tower(TowerStats { peak_g: v[0], max_vel_ft_per_s: v[1], t_max_vel_s: v[2], t_thrust_end_s: v[3] });
+        }
+        if let Some(d) = self.dt {
+            spec.dt_s = d;
+        }
+        if let Some(d) = self.duration {
+            spec.duration_s = d;
+        }
+        if let Some(m) = &self.method {
+            spec.method = if m == "multibody" { Method::Multibody } else { Method::Impulse };
+        }
+        for kv in &self.set {
+            spec.set(kv)?;
+        }
+        Ok((spec, src))
+    }
+}
+
+/// Write the run's files into `dir`: `history.csv`, `cg.csv` (CSV contract), `summary.json`, plots.
+pub fn write_outputs(dir: &std::path::Path, s: &Simulation) -> Result<()> {
+    let r = &s.record;
+    let a = &s.scenario.assembly;
+    let planes: Vec<usize> = (0..r.plane_names.len()).filter(|&k| r.plane_force_n[k].iter().any(|f| f.norm() > 0.0)).collect();
+    let mut head = String::from("time[s],cg_x[m],cg_y[m],cg_z[m],system_cg_x[m],system_cg_z[m],cg_disp[m],seat_accel[m/s^2]");
+    for &k in &planes {
+        head.push_str(&format!(",plane_normal_force:{}[N]", r.plane_names[k].replace(',', " ")));
+    }
+    for b in &r.belt_names {
+        head.push_str(&format!(",belt_tension:{}[N]", b.replace(',', " ")));
+    }
+    head.push_str(",lumbar_compression[N],lumbar_flexion[N*m],neck_compression[N],neck_flexion[N*m],head_accel[g]\n");
+    let mut text = head;
+    for n in 0..r.len() {
+        let c = r.cg_m[n];
+        text.push_str(&format!("{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e}", r.time_s[n], c.x, c.y, c.z, s.system_cg_m[n].x, s.system_cg_m[n].z, s.cg_disp_m[n], s.seat_accel_mps2[n]));
+        for &k in &planes {
+            let nrm = a.desc().seat.planes[k].plane.normal.into_inner();
+            text.push_str(&format!(",{:e}", r.plane_force_n[k][n].dot(&nrm)));
+        }
+        for t in &r.belt_tension_n {
+            text.push_str(&format!(",{:e}", t[n]));
+        }
+        text.push_str(&format!(",{:e},{:e},{:e},{:e},{:e}\n", s.lumbar.axial_compression_n[n], s.lumbar.flexion_nm[n], s.neck.axial_compression_n[n], s.neck.flexion_nm[n], s.head_accel_g[n]));
+    }
+    write_atomic(&dir.join("history.csv"), text.as_bytes())?;
+    write_atomic(&dir.join("cg.csv"), cg_csv(&r.time_s, &s.seat_accel_mps2, &s.cg_disp_m, &[]).as_bytes())?;
+    write_json(&dir.join("summary.json"), &s.summary)?;
+    let t = r.time_s.clone();
+    let x_in: Vec<f64> = r.cg_m.iter().map(|c| c.x / INCH).collect();
+    let up_in: Vec<f64> = r.cg_m.iter().map(|c| -c.z / INCH).collect();
+    draw(
+        &dir.join("cg.png"),
+        &[
+            Chart { title: format!("{}: occupant C.G. path in the seat frame", s.summary.occupant), x_label: "C.G. x forward [in]".into(), y_label: "C.G. height above the seat reference point [in]".into(), lines: vec![Line::new("C.G. path", x_in, up_in, 0)] },
+            Chart {
+                title: "C.G. displacement along the rail and seat acceleration".into(),
+                x_label: "time [s]".into(),
+                y_label: "cg_disp [in] / seat accel [g/10]".into(),
+                lines: vec![
+                    Line::new("cg_disp [in]", t.clone(), s.cg_disp_m.iter().map(|d| d / INCH).collect(), 1),
+                    Line::new("seat accel [g/10]", t.clone(), s.seat_accel_mps2.iter().map(|x| x / G / 10.0).collect(), 7),
+                ],
+            },
+        ],
+        1000,
+        420,
+    )?;
+    let mut forces = Vec::new();
+    for (i, &k) in planes.iter().enumerate() {
+        let nrm = a.desc().seat.planes[k].plane.normal.into_inner();
+        let f: Vec<f64> = r.plane_force_n[k].iter().map(|f| f.dot(&nrm)).collect();
+        if peak(&f) > 50.0 {
+            forces.push(Line::new(r.plane_names[k].clone(), t.clone(), f, i));
+        }
+    }
+    let belts: Vec<Line> = r.belt_names.iter().zip(&r.belt_tension_n).enumerate().map(|(i, (n, v))| Line::new(n.clone(), t.clone(), v.clone(), i)).collect();
+    draw(
+        &dir.join("loads.png"),
+        &[
+            Chart { title: "Contact normal forces on the occupant".into(), x_label: "time [s]".into(), y_label: "force [N]".into(), lines: forces },
+            Chart { title: "Belt tensions".into(), x_label: "time [s]".into(), y_label: "tension [N]".into(), lines: belts },
+            Chart {
+                title: "Lumbar (P) and upper neck (HP)".into(),
+                x_label: "time [s]".into(),
+                y_label: "compression [N] / flexion [10 N m]".into(),
+                lines: vec![
+                    Line::new("lumbar compression [N]", t.clone(), s.lumbar.axial_compression_n.clone(), 0),
+                    Line::new("lumbar flexion [10 N m]", t.clone(), s.lumbar.flexion_nm.iter().map(|m| m * 10.0).collect(), 1),
+                    Line::new("neck compression [N]", t.clone(), s.neck.axial_compression_n.clone(), 2),
+                    Line::new("neck flexion [10 N m]", t.clone(), s.neck.flexion_nm.iter().map(|m| m * 10.0).collect(), 3),
+                ],
+            },
+        ],
+        1000,
+        380,
+    )
+}
+
+fn peak(v: &[f64]) -> f64 {
+    v.iter().copied().fold(0.0, f64::max)
+}
+
+/// Run the command.
+pub fn run(a: &SimulateArgs) -> Result<()> {
+    let (spec, src) = a.spec()?;
+    let s = simulate(&spec, &src)?;
+    write_outputs(&a.out, &s)?;
+    let m = &s.summary;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(m).map_err(|e| Error::Numerical(e.to_string()))?);
+    } else {
+        println!("{} in {}: {} segments, {} joints, {:.1} kg, dt {:e} s, {}", m.occupant, m.seat, m.segments, m.joints, m.occupant_mass_kg, m.dt_s, m.method);
+        println!(
+            "  settle {:.2} s: C.G. speed {:.3} mm/s, support {:.1} N vs weight {:.1} N (error {:.2} %, floor share {:.1} %)",
+            m.settle.settle_s,
+            m.settle.cg_speed_m_s * 1e3,
+            m.settle.support_n,
+            m.settle.weight_n,
+            m.settle.support_error * 100.0,
+            m.settle.floor_share * 100.0
+        );
+        println!("  peak C.G. compression {:.1} mm ({:.2} in) at {:.4} s; pulse DRI {:.1}", m.peak_cg_compression_m * 1e3, m.peak_cg_compression_m / INCH, m.time_of_peak_s, m.dri);
+        println!("  peak lumbar compression {:.0} N, upper-neck compression {:.0} N, head {:.1} g", m.peak_lumbar_compression_n, m.peak_neck_compression_n, m.peak_head_accel_g);
+        for (b, t) in &m.peak_belt_tension_n {
+            println!("  peak belt tension {b}: {t:.0} N");
+        }
+        println!("  {} steps: settle {:.2} s wall, pulse {:.3} s wall", m.steps, m.settle_wall_s, m.pulse_wall_s);
+        for n in &m.notes {
+            println!("  note: {n}");
+        }
+        println!("  wrote {}", a.out.display());
+    }
+    if let Some(model) = a.fit {
+        let series = FitSeries::from_samples("multibody", &s.record.time_s, &s.seat_accel_mps2, &s.cg_disp_m)?;
+        let kind = if model == ModelArg::Linear { ModelKind::Linear } else { ModelKind::Bilinear };
+        let rep = fit(&[series], s.summary.occupant_mass_kg, kind, &FitOptions::default())?;
+        if !a.json {
+            print_table(&rep);
+        }
+        write_json(&a.out.join(format!("fit_{}.json", kind.name())), &rep)?;
+    }
+    Ok(())
+}

@@ -1,0 +1,364 @@
+//! Scenario -> multibody assembly: the validated ATB occupant and seat (`body`) converted into the
+//! engine's SI description (`multibody::AssemblyDesc`), with the what-if options applied.
+//!
+//! Frames. The engine's inertial frame is the seat frame at t = 0 (ATB axes: x forward, y right,
+//! z down; origin at the seat reference point, which is also the seat segment's C.G. in ATB's
+//! convention). The aircraft moves at constant velocity, so aircraft-fixed planes (floor, rudder
+//! pedals) are fixed in that inertial frame; their deck coordinates (aircraft frame) are transformed
+//! with the seat's initial pose. Gravity is `R_seat^T (0, 0, g)`: the ACES II seat is pitched 13 deg.
+//!
+//! Limitations (stated in the run summary): the seat's angular acceleration (card C angular columns)
+//! is not applied (the engine's seat translates only); ATB E.7 joint-torque functions (the ACES II
+//! shoulders) are replaced by their spring-card stop terms; belt friction at routing points is not
+//! modelled (belts slide freely); the contact point of application is ATB's deepest point (rho = 0).
+
+use nalgebra::{Rotation3, UnitQuaternion, Vector3};
+use std::collections::BTreeMap;
+
+use super::spec::{JointNeutral, Method, PulseChoice, ScenarioSpec};
+use crate::body::model::{ContactLaw as BodyLaw, Form, Function, JointKind as BodyJointKind, PlaneOwner, Spring as BodySpring};
+use crate::body::pulse::Pulse;
+use crate::body::{builtin_occupant, builtin_seat, load_occupant, load_seat, EjectionConfig, Occupant, Posture, Seat};
+use crate::forces::belt::Belt;
+use crate::forces::contact::{ForceLaw, Friction};
+use crate::forces::ellipsoid::Plane;
+use crate::forces::function::ForceFunction;
+use crate::forces::joint::{AngularSpring, JointDamping, JointKind, JointResistance};
+use crate::multibody::{
+    Assembly, AssemblyDesc, BeltDesc, BeltPointDesc, BodyDesc, ContactEllipsoid, EllipsoidContactDesc, JointDesc, JointMethod, JointType,
+    PlaneContactDesc, SeatAnchor, SeatDesc, SeatMotion, SeatPlane, Settings,
+};
+use crate::testdata::read_pulse_csv;
+use crate::units::G;
+use crate::{Error, Result};
+
+/// A built scenario, ready to run.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    /// The spec it was built from.
+    pub spec: ScenarioSpec,
+    /// The occupant and seat data.
+    pub config: EjectionConfig,
+    /// The validated assembly.
+    pub assembly: Assembly,
+    /// Engine settings.
+    pub settings: Settings,
+    /// Unit vector of the seat's direction of motion on its rail ("up"), seat frame: the axis of the
+    /// CSV contract's `seat_accel` and `cg_disp`.
+    pub rail_axis: Vector3<f64>,
+    /// Seat mass [kg]; its C.G. is the seat-frame origin (ATB segment convention).
+    pub seat_mass_kg: f64,
+    /// Pulse samples: time [s] and seat acceleration along `rail_axis` [m/s^2].
+    pub pulse_time_s: Vec<f64>,
+    /// See `pulse_time_s`.
+    pub pulse_accel_mps2: Vec<f64>,
+    /// Modelling simplifications that apply to this scenario.
+    pub notes: Vec<String>,
+}
+
+fn load_occ(name: &str) -> Result<Occupant> {
+    match builtin_occupant(name) {
+        Ok(o) => Ok(o),
+        Err(_) if std::path::Path::new(name).exists() => load_occupant(std::path::Path::new(name)),
+        Err(e) => Err(e),
+    }
+}
+
+fn load_st(name: &str) -> Result<Seat> {
+    match builtin_seat(name) {
+        Ok(s) => Ok(s),
+        Err(_) if std::path::Path::new(name).exists() => load_seat(std::path::Path::new(name)),
+        Err(e) => Err(e),
+    }
+}
+
+fn force_function(f: &Function, y_scale: f64) -> Result<ForceFunction> {
+    let ff = match &f.form {
+        Form::Constant(c) => ForceFunction::constant(*c)?,
+        Form::Polynomial { coefficients, x_min, x_max } => {
+            if coefficients.len() > 6 {
+                return Err(Error::invalid("seat", format!("functions[{}]", f.id), "polynomials of degree > 5 are not supported"));
+            }
+            let mut c = [0.0; 6];
+            c[..coefficients.len()].copy_from_slice(coefficients);
+            ForceFunction::polynomial(c, *x_min, *x_max)?
+        }
+        Form::Table(points) => ForceFunction::table(points)?,
+    };
+    if y_scale == 1.0 { Ok(ff) } else { ff.rescaled(1.0, y_scale) }
+}
+
+fn law(seat: &Seat, l: &BodyLaw, scale: f64) -> Result<ForceLaw> {
+    let f = |i: usize, s: f64| force_function(&seat.functions[i], s);
+    match l {
+        BodyLaw::Classic { force, spike, r, g } => ForceLaw::hysteretic_fn(
+            f(*force, scale)?,
+            spike.map(|i| f(i, scale)).transpose()?,
+            r.map(|i| f(i, 1.0)).transpose()?.unwrap_or(ForceFunction::constant(1.0)?),
+            g.map(|i| f(i, 1.0)).transpose()?.unwrap_or(ForceFunction::constant(0.0)?),
+        ),
+        BodyLaw::RateDependent { f1, f2, f3, f4 } => {
+            ForceLaw::rate_dependent(f(*f1, scale)?, Some(f(*f2, scale)?), Some(f(*f3, 1.0)?), f4.map(|i| f(i, scale)).transpose()?)
+        }
+    }
+}
+
+fn friction(seat: &Seat, fr: Option<usize>) -> Result<Friction> {
+    Friction::atb(fr.map_or(0.0, |i| seat.functions[i].form.eval(0.0)))
+}
+
+fn spring(s: &BodySpring) -> Result<AngularSpring> {
+    AngularSpring::new([s.linear_n_m_per_rad, 0.0, 0.0], s.stop_rad, [0.0, s.quadratic_n_m_per_rad2, s.cubic_n_m_per_rad3], s.energy_dissipation)
+}
+
+fn quat(r: &Rotation3<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_rotation_matrix(r)
+}
+
+/// Apply the extra pitches to a posture: each named segment and its distal segments turn about the
+/// seat's y axis.
+fn pitched(occ: &Occupant, posture: &Posture, pitch_deg: &BTreeMap<String, f64>, src: &str) -> Result<Posture> {
+    let mut p = posture.clone();
+    for (seg, deg) in pitch_deg {
+        let i = occ.segment_index(seg).ok_or_else(|| Error::invalid(src, format!("pitch_deg.{seg}"), format!("no segment `{seg}` in {}", occ.name)))?;
+        let r = Rotation3::from_axis_angle(&Vector3::y_axis(), deg.to_radians());
+        let mut stack = vec![i];
+        while let Some(b) = stack.pop() {
+            p.orientations[b] = r * p.orientations[b];
+            stack.extend(occ.joints.iter().filter(|j| j.parent == b).map(|j| j.child));
+        }
+        if i == occ.root {
+            return Err(Error::invalid(src, format!("pitch_deg.{seg}"), "the root segment cannot be pitched (move the whole posture instead)"));
+        }
+    }
+    Ok(p)
+}
+
+/// Build the scenario; `src` names it in errors.
+pub fn build(spec: &ScenarioSpec, src: &str) -> Result<Scenario> {
+    spec.validate(src)?;
+    let occ = load_occ(&spec.occupant)?;
+    let seat = load_st(&spec.seat)?;
+    let config = EjectionConfig::new(occ, seat)?;
+    let (occ, seat) = (&config.occupant, &config.seat);
+    let mut notes = Vec::new();
+    let neutral = spec.joint_neutral.unwrap_or(JointNeutral::Deck);
+
+    let posture = pitched(occ, &occ.posture, &spec.pitch_deg, src)?;
+    let pos = occ.segment_positions_m(&posture);
+    // root first
+    let mut order = vec![occ.root];
+    order.extend((0..occ.segments.len()).filter(|&i| i != occ.root));
+    let mut ell_index: BTreeMap<usize, (String, usize)> = BTreeMap::new(); // extra ellipsoid -> (body, index)
+    let mut bodies = Vec::new();
+    for &i in &order {
+        let s = &occ.segments[i];
+        let mut ellipsoids = vec![ContactEllipsoid { centre: s.ellipsoid.centre_m, rotation: quat(&s.ellipsoid.orientation), semi_axes: s.ellipsoid.semi_axes_m }];
+        for (k, x) in seat.extra_ellipsoids.iter().enumerate().filter(|(_, x)| x.segment == s.name) {
+            ell_index.insert(k, (s.name.clone(), ellipsoids.len()));
+            ellipsoids.push(ContactEllipsoid { centre: x.ellipsoid.centre_m, rotation: quat(&x.ellipsoid.orientation), semi_axes: x.ellipsoid.semi_axes_m });
+        }
+        bodies.push(BodyDesc {
+            name: s.name.clone(),
+            mass: s.mass_kg,
+            principal_inertia: s.principal_moments_kg_m2,
+            principal_axes: quat(&s.principal_axes),
+            position: pos[i],
+            orientation: quat(&posture.orientations[i]),
+            ellipsoids,
+        });
+    }
+    let mut joints = Vec::new();
+    let mut e7 = Vec::new();
+    for j in &occ.joints {
+        let r = &j.resistance;
+        let damping = JointDamping::new(r.viscous_n_m_s_per_rad, r.coulomb_n_m, if r.coulomb_full_speed_rad_s > 0.0 { r.coulomb_full_speed_rad_s } else { 1.0 })?;
+        if r.flexure.torque_function.is_some() {
+            e7.push(j.name.clone());
+        }
+        let flex = spring(&r.flexure)?;
+        let (kind, res_kind) = match &j.kind {
+            BodyJointKind::Ball => {
+                let tors = match &r.torsion {
+                    Some(t) => spring(t)?,
+                    None => AngularSpring::new([0.0; 3], f64::MAX, [0.0; 3], 0.0)?,
+                };
+                (JointType::Ball, JointKind::Ball { flexure: flex, torsion: tors })
+            }
+            BodyJointKind::Pin { .. } => (JointType::Pin { axis: Vector3::y_axis() }, JointKind::Pin { axis: Vector3::y_axis(), spring: flex }),
+        };
+        joints.push(JointDesc {
+            name: j.name.clone(),
+            parent: occ.segments[j.parent].name.clone(),
+            child: occ.segments[j.child].name.clone(),
+            point_in_parent: j.location_in_parent_m,
+            point_in_child: j.location_in_child_m,
+            frame_in_parent: quat(&j.frame_in_parent),
+            frame_in_child: match neutral {
+                JointNeutral::Deck => Some(quat(&j.frame_in_child)),
+                JointNeutral::Posture => None,
+            },
+            kind,
+            resistance: Some(JointResistance { kind: res_kind, damping }),
+        });
+    }
+    if !e7.is_empty() {
+        notes.push(format!("joints {} use ATB E.7 joint-torque functions, not supported: their spring-card stop terms are used instead", e7.join(", ")));
+    }
+
+    // seat geometry: engine inertial frame = seat frame at t = 0
+    let r_seat = seat.initial_pose.orientation;
+    let p_seat = seat.initial_pose.position_m;
+    let to_seat = |x: &Vector3<f64>| r_seat.inverse() * (x - p_seat);
+    let mut planes = Vec::new();
+    let mut pan = Vec::new();
+    for (k, p) in seat.planes.iter().enumerate() {
+        let aircraft = p.owner == PlaneOwner::Aircraft;
+        let (p1, p2, p3, n) = if aircraft {
+            (to_seat(&p.origin_m), to_seat(&(p.origin_m + p.edge_a_m)), to_seat(&(p.origin_m + p.edge_b_m)), r_seat.inverse() * p.normal.into_inner())
+        } else {
+            (p.origin_m, p.origin_m + p.edge_a_m, p.origin_m + p.edge_b_m, p.normal.into_inner())
+        };
+        let plane = match Plane::rectangle(p1, p2, p3) {
+            Ok(pl) => pl,
+            Err(_) => {
+                notes.push(format!("plane {} `{}` is not a rectangle: treated as unbounded", p.id, p.name));
+                Plane::infinite(p1, n)?
+            }
+        };
+        if !aircraft && n.z < -0.9 {
+            pan.push(k);
+        }
+        planes.push(SeatPlane { name: format!("{} {}", p.id, p.name.trim()), plane, inertial: aircraft });
+    }
+    let own = |seg: &str, extra: Option<usize>| -> Result<usize> {
+        match extra {
+            None => Ok(0),
+            Some(k) => ell_index.get(&k).filter(|(b, _)| b == seg).map(|(_, i)| *i).ok_or_else(|| Error::invalid(src, "contacts", format!("extra ellipsoid {k} does not belong to {seg}"))),
+        }
+    };
+    let mut plane_contacts = Vec::new();
+    for c in &seat.plane_contacts {
+        let scale = if pan.contains(&c.plane) { spec.cushion_scale } else { 1.0 };
+        plane_contacts.push(PlaneContactDesc {
+            plane: planes[c.plane].name.clone(),
+            body: c.segment.clone(),
+            ellipsoid: own(&c.segment, c.ellipsoid)?,
+            law: law(seat, &c.law, scale)?,
+            friction: friction(seat, c.friction)?,
+            rho: 0.0,
+        });
+    }
+    let mut ellipsoid_contacts = Vec::new();
+    if spec.segment_contacts {
+        for c in &seat.segment_contacts {
+            ellipsoid_contacts.push(EllipsoidContactDesc {
+                body_a: c.segment_a.clone(),
+                ellipsoid_a: own(&c.segment_a, c.ellipsoid_a)?,
+                body_b: c.segment_b.clone(),
+                ellipsoid_b: own(&c.segment_b, c.ellipsoid_b)?,
+                law: law(seat, &c.law, 1.0)?,
+                friction: friction(seat, c.friction)?,
+            });
+        }
+    }
+    let mut anchors = Vec::new();
+    let mut belts = Vec::new();
+    if let Some(h) = &seat.harness {
+        for b in &h.belts {
+            let mut pts = Vec::new();
+            let mut xs = Vec::new();
+            for (i, p) in b.points.iter().enumerate() {
+                if p.segment == seat.body.name {
+                    let name = format!("{}#{i}", b.name);
+                    anchors.push(SeatAnchor { name: name.clone(), point: p.location_m });
+                    pts.push(BeltPointDesc::Seat(name));
+                    xs.push(p.location_m);
+                } else {
+                    let si = occ.segment_index(&p.segment).ok_or_else(|| Error::invalid(src, format!("belt {}", b.name), format!("no segment `{}`", p.segment)))?;
+                    pts.push(BeltPointDesc::Body(p.segment.clone(), p.location_m));
+                    xs.push(pos[si] + posture.orientations[si] * p.location_m);
+                }
+            }
+            let l0 = Belt::length(&xs);
+            let f = |i: usize| force_function(&seat.functions[i], 1.0);
+            let bl = ForceLaw::hysteretic_fn(
+                f(b.force_strain)?,
+                None,
+                b.r.map(f).transpose()?.unwrap_or(ForceFunction::constant(1.0)?),
+                b.g.map(f).transpose()?.unwrap_or(ForceFunction::constant(0.0)?),
+            )?;
+            belts.push(BeltDesc { name: b.name.clone(), points: pts, belt: Belt::new(bl, l0, spec.belt_slack_m.unwrap_or(b.initial_slack_m))? });
+        }
+    }
+
+    // pulse and rail axis
+    let up_inertial = r_seat.inverse() * Vector3::new(0.0, 0.0, -1.0);
+    let rail_axis = match &seat.pulse {
+        Pulse::Parametric(_) => up_inertial,
+        Pulse::Table(_) => Vector3::new(0.0, 0.0, -1.0),
+    };
+    let dt_p = 1e-4;
+    let n = (spec.duration_s / dt_p).round() as usize;
+    let grid: Vec<f64> = (0..=n).map(|i| i as f64 * dt_p).collect();
+    let (t, lin): (Vec<f64>, Vec<Vector3<f64>>) = match &spec.pulse {
+        PulseChoice::Seat => match &seat.pulse {
+            Pulse::Table(tp) => {
+                if tp.angular_accel_rad_s2.iter().any(|w| w.norm() > 0.0) {
+                    notes.push("the seat pulse's angular accelerations are not applied (the engine's seat translates only)".into());
+                }
+                (tp.t_s.clone(), tp.accel_mps2.clone())
+            }
+            Pulse::Parametric(pp) => (grid.clone(), grid.iter().map(|&x| up_inertial * pp.accel_mps2(x)).collect()),
+        },
+        PulseChoice::Csv(path) => {
+            let r = read_pulse_csv(std::path::Path::new(path))?;
+            (r.time_s.clone(), r.seat_accel_mps2.iter().map(|a| rail_axis * *a).collect())
+        }
+        PulseChoice::Stationary => (vec![0.0, spec.duration_s], vec![Vector3::zeros(); 2]),
+        PulseChoice::Tower(st) => {
+            let p = st.pulse("pulse.Tower")?;
+            let (t, a) = p.sample(dt_p, spec.duration_s);
+            (t, a.iter().map(|a| rail_axis * *a).collect())
+        }
+    };
+    let motion = SeatMotion::new(t.clone(), lin.clone(), vec![Vector3::zeros(); t.len()])?;
+    let pulse_accel = grid.iter().map(|&x| motion.state(x).acceleration.dot(&rail_axis)).collect();
+    let desc = AssemblyDesc {
+        name: format!("{} in {}", occ.name, seat.name),
+        bodies,
+        joints,
+        seat: SeatDesc { planes, anchors },
+        plane_contacts,
+        ellipsoid_contacts,
+        belts,
+        motion,
+        gravity: r_seat.inverse() * Vector3::new(0.0, 0.0, G),
+    };
+    let assembly = Assembly::new(desc)?;
+    let settings = Settings {
+        dt: spec.dt_s,
+        method: match spec.method {
+            Method::Impulse => JointMethod::Impulse,
+            Method::Multibody => JointMethod::Multibody,
+        },
+        settle_s: spec.settle_s,
+        settle_damping: spec.settle_damping_per_s,
+        duration_s: spec.duration_s,
+        record_every: 1,
+        pgs_iterations: 4,
+        record_bodies: true,
+    };
+    notes.push("belts slide freely through their routing points (ATB belt friction not modelled)".into());
+    Ok(Scenario {
+        spec: spec.clone(),
+        seat_mass_kg: seat.body.mass_kg,
+        config: config.clone(),
+        assembly,
+        settings,
+        rail_axis,
+        pulse_time_s: grid,
+        pulse_accel_mps2: pulse_accel,
+        notes,
+    })
+}

@@ -1,0 +1,14 @@
+//! A multibody scenario: occupant + seat + pulse + initial posture + options, built into an engine
+//! assembly, settled under 1 g, run, and reduced to the outputs users read (C.G. histories, loads,
+//! summary, plots).
+
+pub mod build;
+pub mod loads;
+pub mod settle;
+pub mod simulate;
+pub mod spec;
+
+pub use build::{build, Scenario};
+pub use settle::{settle, SettleStats};
+pub use simulate::{simulate, Simulation, Summary};
+pub use spec::{JointNeutral, Method, PulseChoice, ScenarioSpec};

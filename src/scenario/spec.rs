@@ -1,0 +1,206 @@
+//! The scenario file (RON) and its command-line overrides: which occupant in which seat on which
+//! pulse, how to integrate, and what-if options.
+
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+use crate::paper::pulse::TowerStats;
+use crate::units::INCH;
+use crate::{Error, Result};
+
+/// Where the seat pulse comes from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub enum PulseChoice {
+    /// The seat file's own pulse (ACES II: the deck's card C table; tower: its parametric pulse).
+    #[default]
+    Seat,
+    /// A pulse CSV in the CSV contract (`time[s]`, `seat_accel[g]`), acting along the seat's rail axis.
+    Csv(String),
+    /// A tower pulse reconstructed from Table 1-style statistics (see `paper::pulse`), along the rail axis.
+    Tower(TowerStats),
+    /// No pulse: the seat stays at rest (settle and energy checks).
+    Stationary,
+}
+
+/// Joint integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum Method {
+    /// rapier impulse joints (fast; the default, chosen by measurement: see `validation/multibody/`).
+    #[default]
+    Impulse,
+    /// rapier multibody (reduced-coordinate) joints: exact joints, ~10x slower.
+    Multibody,
+}
+
+/// What the joint springs take as their neutral (zero-torque) position.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum JointNeutral {
+    /// ATB semantics: the posture where the parent's and child's joint frames of the occupant file
+    /// coincide (default).
+    #[default]
+    Deck,
+    /// The initial seated posture (for occupant files whose joint-axis angles are estimates).
+    Posture,
+}
+
+/// A scenario (`--scenario FILE.ron`, or built from the command line).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioSpec {
+    /// Occupant: a built-in name (`gebod-50m`, `atb-95m`, `hybrid3-50m`) or a RON file path.
+    pub occupant: String,
+    /// Seat: a built-in name (`aces2`, `tower`) or a RON file path.
+    pub seat: String,
+    /// The pulse.
+    #[serde(default)]
+    pub pulse: PulseChoice,
+    /// Time step [s].
+    #[serde(default = "default_dt")]
+    pub dt_s: f64,
+    /// Simulated time after the pulse start [s].
+    #[serde(default = "default_duration")]
+    pub duration_s: f64,
+    /// Settle time under 1 g before the pulse [s].
+    #[serde(default = "default_settle")]
+    pub settle_s: f64,
+    /// Extra damping rate during the settle only [1/s] (switched off at t = 0).
+    #[serde(default = "default_settle_damping")]
+    pub settle_damping_per_s: f64,
+    /// Joint method.
+    #[serde(default)]
+    pub method: Method,
+    /// Neutral posture of the joint springs.
+    #[serde(default)]
+    pub joint_neutral: Option<JointNeutral>,
+    /// Override every belt's initial slack [m] (negative = pretension); `None` keeps the seat file's.
+    #[serde(default)]
+    pub belt_slack_m: Option<f64>,
+    /// Scale factor on the force functions of the seat-pan contacts (cushion what-if), > 0.
+    #[serde(default = "one")]
+    pub cushion_scale: f64,
+    /// Segment-segment (ellipsoid-ellipsoid) contacts on or off.
+    #[serde(default = "yes")]
+    pub segment_contacts: bool,
+    /// Extra initial pitch of a segment about the seat's lateral (y) axis [deg], applied to the named
+    /// segment and everything distal to it (e.g. `{"H": 10}` tips the head 10 deg back, see ATB pitch sign).
+    #[serde(default)]
+    pub pitch_deg: BTreeMap<String, f64>,
+}
+
+fn default_dt() -> f64 {
+    1e-4
+}
+fn default_duration() -> f64 {
+    0.5
+}
+fn default_settle() -> f64 {
+    2.0
+}
+fn default_settle_damping() -> f64 {
+    20.0
+}
+fn one() -> f64 {
+    1.0
+}
+fn yes() -> bool {
+    true
+}
+
+impl ScenarioSpec {
+    /// The default run: GEBOD 50th male in the ACES II seat on its deck pulse.
+    pub fn default_for(occupant: &str, seat: &str) -> Self {
+        ScenarioSpec {
+            occupant: occupant.into(),
+            seat: seat.into(),
+            pulse: PulseChoice::Seat,
+            dt_s: default_dt(),
+            duration_s: default_duration(),
+            settle_s: default_settle(),
+            settle_damping_per_s: default_settle_damping(),
+            method: Method::Impulse,
+            joint_neutral: None,
+            belt_slack_m: None,
+            cushion_scale: 1.0,
+            segment_contacts: true,
+            pitch_deg: BTreeMap::new(),
+        }
+    }
+
+    /// Apply one `key=value` override (`--set`). Keys: `dt_s`, `duration_s`, `settle_s`,
+    /// `settle_damping_per_s`, `method` (impulse|multibody), `joint_neutral` (deck|posture),
+    /// `belt_slack_m`, `belt_slack_in`, `cushion_scale`, `segment_contacts` (true|false),
+    /// `pitch.<SEGMENT>_deg`.
+    pub fn set(&mut self, kv: &str) -> Result<()> {
+        let bad = |m: String| Error::input("--set", m);
+        let (k, v) = kv.split_once('=').ok_or_else(|| bad(format!("`{kv}`: expected key=value")))?;
+        let (k, v) = (k.trim(), v.trim());
+        let num = || -> Result<f64> {
+            let x: f64 = v.parse().map_err(|_| bad(format!("{k}: `{v}` is not a number")))?;
+            if x.is_finite() { Ok(x) } else { Err(bad(format!("{k}: `{v}` is not finite"))) }
+        };
+        match k {
+            "dt_s" => self.dt_s = num()?,
+            "duration_s" => self.duration_s = num()?,
+            "settle_s" => self.settle_s = num()?,
+            "settle_damping_per_s" => self.settle_damping_per_s = num()?,
+            "belt_slack_m" => self.belt_slack_m = Some(num()?),
+            "belt_slack_in" => self.belt_slack_m = Some(num()? * INCH),
+            "cushion_scale" => self.cushion_scale = num()?,
+            "method" => {
+                self.method = match v {
+                    "impulse" => Method::Impulse,
+                    "multibody" => Method::Multibody,
+                    _ => return Err(bad(format!("method: `{v}` (use impulse or multibody)"))),
+                }
+            }
+            "joint_neutral" => {
+                self.joint_neutral = Some(match v {
+                    "deck" => JointNeutral::Deck,
+                    "posture" => JointNeutral::Posture,
+                    _ => return Err(bad(format!("joint_neutral: `{v}` (use deck or posture)"))),
+                })
+            }
+            "pulse" => {
+                self.pulse = match v {
+                    "seat" => PulseChoice::Seat,
+                    "none" => PulseChoice::Stationary,
+                    _ => return Err(bad(format!("pulse: `{v}` (use seat or none; CSV and tower pulses have their own flags)"))),
+                }
+            }
+            "segment_contacts" => {
+                self.segment_contacts = v.parse().map_err(|_| bad(format!("segment_contacts: `{v}` (use true or false)")))?
+            }
+            _ => {
+                if let Some(seg) = k.strip_prefix("pitch.").and_then(|r| r.strip_suffix("_deg")) {
+                    self.pitch_deg.insert(seg.to_string(), num()?);
+                } else {
+                    return Err(bad(format!(
+                        "unknown key `{k}` (known: dt_s, duration_s, settle_s, settle_damping_per_s, method, joint_neutral, belt_slack_m, belt_slack_in, cushion_scale, segment_contacts, pitch.<SEGMENT>_deg)"
+                    )));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Check the numeric options; `src` names the scenario in errors.
+    pub fn validate(&self, src: &str) -> Result<()> {
+        let pos = |f: &str, v: f64| if v.is_finite() && v > 0.0 { Ok(()) } else { Err(Error::invalid(src, f, format!("must be > 0, got {v}"))) };
+        let nonneg = |f: &str, v: f64| if v.is_finite() && v >= 0.0 { Ok(()) } else { Err(Error::invalid(src, f, format!("must be >= 0, got {v}"))) };
+        pos("dt_s", self.dt_s)?;
+        pos("duration_s", self.duration_s)?;
+        nonneg("settle_s", self.settle_s)?;
+        nonneg("settle_damping_per_s", self.settle_damping_per_s)?;
+        pos("cushion_scale", self.cushion_scale)?;
+        if self.dt_s > 1e-3 {
+            return Err(Error::invalid(src, "dt_s", format!("{} s is too coarse for the contact stiffnesses (use <= 1e-3 s)", self.dt_s)));
+        }
+        for (seg, d) in &self.pitch_deg {
+            if !(d.is_finite() && d.abs() <= 90.0) {
+                return Err(Error::invalid(src, format!("pitch_deg.{seg}"), format!("{d} deg must lie in [-90, 90]")));
+            }
+        }
+        Ok(())
+    }
+}
