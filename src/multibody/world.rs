@@ -141,7 +141,12 @@ impl World {
                 ),
             };
             let f1 = Pose::from_parts(to_glam(&jd.point_in_parent), rot_to_glam(&(jd.frame_in_parent * to_axis)));
-            let f2 = Pose::from_parts(to_glam(&jd.point_in_child), rot_to_glam(&(jr.frame_in_child * to_axis)));
+            // The kinematic joint frame in the child coincides with the parent's in the initial posture
+            // (rapier's multibody joints place the child at zero joint coordinates from these frames);
+            // the springs' neutral (`jr.frame_in_child`) may differ from it (ATB deck frames).
+            let (bp, bc) = (&desc.bodies[jr.parent], &desc.bodies[jr.child]);
+            let kinematic = bc.orientation.inverse() * bp.orientation * jd.frame_in_parent;
+            let f2 = Pose::from_parts(to_glam(&jd.point_in_child), rot_to_glam(&(kinematic * to_axis)));
             let joint = GenericJointBuilder::new(mask).local_frame1(f1).local_frame2(f2).build();
             let (p, c) = (handles[jr.parent], handles[jr.child]);
             match method {

@@ -3,6 +3,7 @@
 //! summary, plots).
 
 pub mod build;
+pub mod convergence;
 pub mod loads;
 pub mod settle;
 pub mod simulate;

@@ -1,0 +1,103 @@
+//! Convergence and method agreement of the whole-body C.G. (issue 3, item 2): the same settled
+//! scenario run at dt and dt/2 with the default (impulse) joints, and against the exact reference
+//! (multibody joints at dt/4). Every run starts from the same settled state (see [`super::settle`]).
+
+use serde::Serialize;
+
+use super::build::build;
+use super::settle::settle;
+use super::spec::ScenarioSpec;
+use crate::multibody::{run, JointMethod};
+use crate::Result;
+
+/// One run of the study.
+#[derive(Debug, Clone, Serialize)]
+pub struct ConvergenceRun {
+    /// Label.
+    pub label: String,
+    /// Joint method.
+    pub method: String,
+    /// Time step [s].
+    pub dt_s: f64,
+    /// Peak C.G. compression along the rail [m].
+    pub peak_m: f64,
+    /// Wall time of the pulse run [s].
+    pub wall_s: f64,
+    /// Wall time per step [s].
+    pub wall_per_step_s: f64,
+}
+
+/// A comparison of two runs.
+#[derive(Debug, Clone, Serialize)]
+pub struct Comparison {
+    /// What is compared.
+    pub label: String,
+    /// Relative change of the peak C.G. compression [-].
+    pub peak_change: f64,
+    /// RMS difference of the C.G. displacement curves over the run, as a fraction of the peak [-].
+    pub rms_of_peak: f64,
+}
+
+/// The study.
+#[derive(Debug, Clone, Serialize)]
+pub struct Convergence {
+    /// Occupant and seat.
+    pub case: String,
+    /// The runs.
+    pub runs: Vec<ConvergenceRun>,
+    /// dt vs dt/2 (impulse), and impulse at dt vs multibody at dt/4.
+    pub comparisons: Vec<Comparison>,
+}
+
+fn curve(spec: &ScenarioSpec, settled: &super::build::Scenario, method: JointMethod, dt: f64) -> Result<(Vec<f64>, Vec<f64>, f64, usize)> {
+    let mut settings = settled.settings;
+    settings.method = method;
+    settings.dt = dt;
+    settings.duration_s = spec.duration_s;
+    settings.record_bodies = false;
+    let t0 = std::time::Instant::now();
+    let r = run(&settled.assembly, &settings)?;
+    let wall = t0.elapsed().as_secs_f64();
+    let u = settled.rail_axis;
+    let d: Vec<f64> = r.cg_m.iter().map(|c| (c - r.cg_m[0]).dot(&u)).collect();
+    Ok((r.time_s.clone(), d, wall, r.len() - 1))
+}
+
+/// Linear interpolation of `(t, d)` at `x`.
+fn at(t: &[f64], d: &[f64], x: f64) -> f64 {
+    let i = t.partition_point(|&v| v <= x).clamp(1, t.len() - 1);
+    let f = (x - t[i - 1]) / (t[i] - t[i - 1]);
+    d[i - 1] + f * (d[i] - d[i - 1])
+}
+
+fn compare(label: &str, a: &(Vec<f64>, Vec<f64>, f64, usize), b: &(Vec<f64>, Vec<f64>, f64, usize)) -> Comparison {
+    let pa = a.1.iter().fold(0.0f64, |m, &x| m.max(-x));
+    let pb = b.1.iter().fold(0.0f64, |m, &x| m.max(-x));
+    let n = a.0.len();
+    let ss: f64 = a.0.iter().zip(&a.1).map(|(&t, &d)| (d - at(&b.0, &b.1, t)).powi(2)).sum();
+    Comparison { label: label.into(), peak_change: (pa - pb).abs() / pb, rms_of_peak: (ss / n as f64).sqrt() / pb }
+}
+
+/// Run the study for `spec` (its `dt_s` is the default step being checked).
+pub fn convergence(spec: &ScenarioSpec) -> Result<Convergence> {
+    let sc = build(spec, "convergence")?;
+    let (settled, _) = settle(&sc)?;
+    let dt = spec.dt_s;
+    let runs_def = [("default", JointMethod::Impulse, dt), ("half step", JointMethod::Impulse, dt / 2.0), ("exact reference", JointMethod::Multibody, dt / 4.0)];
+    let mut curves = Vec::new();
+    let mut runs = Vec::new();
+    for (label, m, h) in runs_def {
+        let c = curve(spec, &settled, m, h)?;
+        runs.push(ConvergenceRun {
+            label: label.into(),
+            method: format!("{m:?}"),
+            dt_s: h,
+            peak_m: c.1.iter().fold(0.0f64, |a, &x| a.max(-x)),
+            wall_s: c.2,
+            wall_per_step_s: c.2 / c.3 as f64,
+        });
+        curves.push(c);
+    }
+    let comparisons = vec![compare("impulse dt vs dt/2", &curves[0], &curves[1]), compare("impulse dt vs multibody dt/4", &curves[0], &curves[2])];
+    Ok(Convergence { case: format!("{} in {}", spec.occupant, spec.seat), runs, comparisons })
+}
