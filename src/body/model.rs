@@ -24,6 +24,8 @@ pub struct Occupant {
     pub torque_functions: Vec<TorqueFunction>,
     /// Initial posture from the file, in the seat frame.
     pub posture: Posture,
+    /// Neutral position of the joint springs (from the file; default `JointFrames`).
+    pub spring_neutral: super::spec::SpringNeutral,
 }
 
 /// One rigid segment.

@@ -30,6 +30,20 @@ pub struct OccupantSpec {
     pub torque_functions: Vec<TorqueFunctionSpec>,
     /// Initial seated posture.
     pub posture: PostureSpec,
+    /// Neutral (zero-torque) position of the joint springs: `JointFrames` (ATB: where each joint's
+    /// parent and child frames coincide; the default) or `InitialPosture` (for files whose joint-axis
+    /// angles are estimates).
+    #[serde(default)]
+    pub spring_neutral: Option<SpringNeutral>,
+}
+
+/// Neutral position of the joint springs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum SpringNeutral {
+    /// Where the parent's and child's joint frames coincide (ATB semantics).
+    JointFrames,
+    /// The initial seated posture.
+    InitialPosture,
 }
 
 /// One rigid segment (ATB card B.2).

@@ -411,6 +411,7 @@ pub fn occupant(file: &str, spec: &OccupantSpec) -> Result<Occupant> {
         joint_order,
         torque_functions,
         posture,
+        spring_neutral: spec.spring_neutral.unwrap_or(super::spec::SpringNeutral::JointFrames),
     })
 }
 

@@ -45,7 +45,7 @@
 //! [`JointResistance::torque`] returns the torque **on the child, in world frame** [N m]; apply the
 //! opposite torque to the parent.
 
-use nalgebra::{Unit, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Unit, UnitQuaternion, Vector3};
 
 use crate::units::{DEG, LBF_IN};
 use crate::{Error, Result};
@@ -250,6 +250,27 @@ impl JointResistance {
     /// Resistance torque for the given joint-frame motion; see the module documentation. No
     /// allocation.
     pub fn torque(&self, m: &JointMotion) -> JointTorque {
+        self.torque_with(m, |d, w| d.torque(w))
+    }
+
+    /// As [`torque`](Self::torque), with the viscous part taken implicitly: backward Euler on the
+    /// pair's relative rotation, `(1 + c dt K) tau_v = -c w_rel`, where `k_inv` = `I_parent^-1 +
+    /// I_child^-1` expressed in the parent joint frame [1/(kg m^2)] and `dt` [s] the step. Explicit
+    /// viscous torques are unstable once `c dt / I > 2` (the light ATB neck between two damped joints
+    /// reaches it at dt = 1e-4 s); the implicit form is stable for any step and tends to
+    /// [`torque`](Self::torque) as `c dt K -> 0`. The Coulomb part stays explicit (it is bounded).
+    pub fn torque_implicit(&self, m: &JointMotion, k_inv: &Matrix3<f64>, dt: f64) -> JointTorque {
+        let c = self.damping.viscous;
+        let a = Matrix3::identity() + k_inv * (c * dt);
+        let lu = a.lu();
+        self.torque_with(m, |d, w| {
+            let viscous = lu.solve(&(-c * w)).unwrap_or(-c * w);
+            let coulomb = JointDamping { viscous: 0.0, ..*d }.torque(w);
+            viscous + coulomb
+        })
+    }
+
+    fn torque_with(&self, m: &JointMotion, damp: impl Fn(&JointDamping, &Vector3<f64>) -> Vector3<f64>) -> JointTorque {
         let mut q = (m.parent.inverse() * m.child).into_inner();
         if q.w < 0.0 {
             q = -q;
@@ -274,7 +295,7 @@ impl JointResistance {
                 (tau, alpha, 0.0, axis.dot(&w_rel) * axis.into_inner())
             }
         };
-        let tau = tau + self.damping.torque(&w_damped);
+        let tau = tau + damp(&self.damping, &w_damped);
         JointTorque { torque_on_child: m.parent.transform_vector(&tau), flexure, torsion }
     }
 }

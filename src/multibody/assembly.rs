@@ -83,7 +83,7 @@ pub struct JointDesc {
     /// frame). `None`: derived so that the two joint frames coincide in the initial posture (the initial
     /// posture is the springs' neutral). `Some`: as given (ATB semantics: the springs' neutral is where
     /// the two joint frames coincide, which need not be the initial posture); a pin joint's two hinge
-    /// axes must then coincide in the initial posture (within 1e-6 rad).
+    /// axes must then coincide in the initial posture (within 1e-4 rad, the alignment impulse joints keep).
     pub frame_in_child: Option<UnitQuaternion<f64>>,
     /// Ball or pin.
     pub kind: JointType,
@@ -309,7 +309,7 @@ impl Assembly {
                         let ap = bp.orientation * jd.frame_in_parent * axis.into_inner();
                         let ac = bc.orientation * given * axis.into_inner();
                         let mis = ap.cross(&ac).norm();
-                        if !(mis <= 1e-6) {
+                        if !(mis <= 1e-4) {
                             return Err(bad(f("frame_in_child"), format!("joint `{}`: the pin axes of parent and child differ by {:.3e} rad in the initial posture", jd.name, mis.asin())));
                         }
                     }

@@ -153,7 +153,7 @@ pub fn run(assembly: &Assembly, settings: &Settings) -> Result<Record> {
                 Stage::BodyState => stages::body_state(&mut world, &mut s),
                 Stage::DivergenceCheck => stages::divergence_check(assembly, &s)?,
                 Stage::Contacts => stages::contacts(assembly, &mut s),
-                Stage::JointResistance => stages::joint_resistance(assembly, &mut s),
+                Stage::JointResistance => stages::joint_resistance(assembly, &mut s, dt),
                 Stage::Belts => stages::belts(assembly, &mut s),
                 Stage::SettleDamping => stages::settle_damping(assembly, &mut s, settings.settle_damping),
                 Stage::Record => {

@@ -155,8 +155,17 @@ pub fn contacts(a: &Assembly, s: &mut State) {
     }
 }
 
-/// [`Stage::JointResistance`].
-pub fn joint_resistance(a: &Assembly, s: &mut State) {
+/// World-frame inverse inertia tensor of body `b` [1/(kg m^2)].
+fn inv_inertia(a: &Assembly, s: &State, b: usize) -> nalgebra::Matrix3<f64> {
+    let bd = &a.desc().bodies[b];
+    let r = (s.bodies[b].rotation * bd.principal_axes).to_rotation_matrix();
+    r.matrix() * nalgebra::Matrix3::from_diagonal(&bd.principal_inertia.map(|i| 1.0 / i)) * r.matrix().transpose()
+}
+
+/// [`Stage::JointResistance`]. Viscous joint damping is taken implicitly over the step `dt` [s]
+/// ([`crate::forces::joint::JointResistance::torque_implicit`]): explicit damping of the light neck
+/// between two damped joints is unstable at dt = 1e-4 s with the ATB 95th male's coefficients.
+pub fn joint_resistance(a: &Assembly, s: &mut State, dt: f64) {
     let d = a.desc();
     for (j, jd) in d.joints.iter().enumerate() {
         let Some(r) = &jd.resistance else { continue };
@@ -169,7 +178,10 @@ pub fn joint_resistance(a: &Assembly, s: &mut State) {
             omega_parent: kp.omega,
             omega_child: kc.omega,
         };
-        let t = r.torque(&m);
+        let k_world = inv_inertia(a, s, jr.parent) + inv_inertia(a, s, jr.child);
+        let jm = m.parent.to_rotation_matrix();
+        let k_joint = jm.matrix().transpose() * k_world * jm.matrix();
+        let t = r.torque_implicit(&m, &k_joint, dt);
         s.torque[jr.child] += t.torque_on_child;
         s.torque[jr.parent] -= t.torque_on_child;
         s.joint_torque[j] = t.torque_on_child;

@@ -142,7 +142,10 @@ pub fn build(spec: &ScenarioSpec, src: &str) -> Result<Scenario> {
     let config = EjectionConfig::new(occ, seat)?;
     let (occ, seat) = (&config.occupant, &config.seat);
     let mut notes = Vec::new();
-    let neutral = spec.joint_neutral.unwrap_or(JointNeutral::Deck);
+    let neutral = spec.joint_neutral.unwrap_or(match occ.spring_neutral {
+        crate::body::spec::SpringNeutral::JointFrames => JointNeutral::Deck,
+        crate::body::spec::SpringNeutral::InitialPosture => JointNeutral::Posture,
+    });
 
     let posture = pitched(occ, &occ.posture, &spec.pitch_deg, src)?;
     let pos = occ.segment_positions_m(&posture);

@@ -16,13 +16,13 @@ pub struct SettleStats {
     pub settle_s: f64,
     /// Extra settle damping rate [1/s].
     pub settle_damping_per_s: f64,
-    /// Whole-body C.G. speed relative to the seat at the end of the settle [m/s].
+    /// Largest whole-body C.G. speed relative to the seat over the check window after the settle [m/s].
     pub cg_speed_m_s: f64,
-    /// Largest body C.G. speed at the end of the settle [m/s].
+    /// Largest body C.G. speed over the check window [m/s].
     pub max_body_speed_m_s: f64,
     /// Body weight `M |g|` [N].
     pub weight_n: f64,
-    /// Magnitude of the total support (seat planes, floor and belts) [N].
+    /// Magnitude of the total support (seat planes, floor and belts), mean over the check window [N].
     pub support_n: f64,
     /// `|support + M g| / (M |g|)`: 0 when the seat, floor and belts carry exactly the weight.
     pub support_error: f64,
@@ -32,26 +32,54 @@ pub struct SettleStats {
     pub max_joint_gap_m: f64,
 }
 
-/// Settle `sc` (its `settings.settle_s` and `settle_damping`), measure, and return the scenario rebuilt in
-/// the settled posture (no further settle) with the statistics.
-pub fn settle(sc: &Scenario) -> Result<(Scenario, SettleStats)> {
+/// Whole-body C.G. speed below which the occupant counts as at rest [m/s].
+pub const REST_CG_SPEED: f64 = 0.5e-3;
+/// Largest single-body speed allowed at rest [m/s].
+pub const REST_BODY_SPEED: f64 = 5e-3;
+/// Length of the check window after each settle chunk [s].
+pub const CHECK_S: f64 = 0.05;
+/// Length of each extra settle chunk when the first settle did not bring the occupant to rest [s].
+pub const SETTLE_CHUNK_S: f64 = 0.5;
+
+/// Settle `sc`: first for `settings.settle_s`, then in further [`SETTLE_CHUNK_S`] chunks (each
+/// restarting from the re-posed state) until the occupant is at rest ([`REST_CG_SPEED`],
+/// [`REST_BODY_SPEED`]) or `max_settle_s` is spent. Returns the scenario rebuilt in the settled posture
+/// (no further settle) and the statistics of the last chunk (`settle_s` = the total time).
+pub fn settle(sc: &Scenario, max_settle_s: f64) -> Result<(Scenario, SettleStats)> {
+    let (mut cur, mut st) = settle_once(sc)?;
+    let mut total = st.settle_s;
+    while (st.cg_speed_m_s > REST_CG_SPEED || st.max_body_speed_m_s > REST_BODY_SPEED) && total + SETTLE_CHUNK_S <= max_settle_s + 1e-9 {
+        cur.settings.settle_s = SETTLE_CHUNK_S;
+        let (next, s2) = settle_once(&cur)?;
+        cur = next;
+        st = s2;
+        total += SETTLE_CHUNK_S;
+    }
+    st.settle_s = total;
+    Ok((cur, st))
+}
+
+fn settle_once(sc: &Scenario) -> Result<(Scenario, SettleStats)> {
     let a = &sc.assembly;
     let mut desc = a.desc().clone();
     let pulse = std::mem::replace(&mut desc.motion, SeatMotion::stationary());
     let still = Assembly::new(desc.clone())?;
-    // one sample, 1 step after the settle: the forces recorded at t = 0 are from the settled state
-    let settings = Settings { duration_s: 0.0, record_every: 1, record_bodies: true, ..sc.settings };
+    // settle, then a CHECK_S window with the settle damping off: is the occupant at rest, and do the
+    // seat, floor and belts carry its weight (window means, so stiff-contact vibration averages out)?
+    let settings = Settings { duration_s: CHECK_S, record_every: 1, record_bodies: true, ..sc.settings };
     let r = run(&still, &settings)?;
     let m = a.total_mass();
     let g = desc.gravity;
-    let support: Vector3<f64> = r.applied_force_n.iter().map(|f| f[0]).sum();
-    let floor: Vector3<f64> = r.plane_force_n.iter().zip(&desc.seat.planes).filter(|(_, p)| p.inertial).map(|(f, _)| f[0]).sum();
+    let ns = r.len() as f64;
+    let support: Vector3<f64> = r.applied_force_n.iter().flat_map(|f| f.iter()).sum::<Vector3<f64>>() / ns;
+    let floor: Vector3<f64> =
+        r.plane_force_n.iter().zip(&desc.seat.planes).filter(|(_, p)| p.inertial).flat_map(|(f, _)| f.iter()).sum::<Vector3<f64>>() / ns;
     let gu = g.normalize();
     let stats = SettleStats {
         settle_s: sc.settings.settle_s,
         settle_damping_per_s: sc.settings.settle_damping,
-        cg_speed_m_s: r.cg_vel_m_s[0].norm(),
-        max_body_speed_m_s: r.bodies.iter().map(|b| b[0].velocity.norm()).fold(0.0, f64::max),
+        cg_speed_m_s: r.cg_vel_m_s.iter().map(|v| v.norm()).fold(0.0, f64::max),
+        max_body_speed_m_s: r.bodies.iter().flat_map(|b| b.iter()).map(|k| k.velocity.norm()).fold(0.0, f64::max),
         weight_n: m * g.norm(),
         support_n: support.norm(),
         support_error: (support + m * g).norm() / (m * g.norm()),

@@ -91,7 +91,7 @@ fn peak(v: &[f64]) -> f64 {
 pub fn simulate(spec: &ScenarioSpec, src: &str) -> Result<Simulation> {
     let sc0 = build(spec, src)?;
     let t0 = Instant::now();
-    let (sc, st) = settle(&sc0)?;
+    let (sc, st) = settle(&sc0, spec.settle_max_s)?;
     let settle_wall = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
     let r = run(&sc.assembly, &sc.settings)?;

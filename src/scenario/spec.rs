@@ -61,9 +61,13 @@ pub struct ScenarioSpec {
     /// Simulated time after the pulse start [s].
     #[serde(default = "default_duration")]
     pub duration_s: f64,
-    /// Settle time under 1 g before the pulse [s].
+    /// Settle time under 1 g before the pulse [s] (the first chunk; see `settle_max_s`).
     #[serde(default = "default_settle")]
     pub settle_s: f64,
+    /// Longest settle [s]: the settle continues in 0.5 s chunks until the occupant is at rest
+    /// (C.G. speed < 0.5 mm/s, every body < 5 mm/s) or this much time is spent.
+    #[serde(default = "default_settle_max")]
+    pub settle_max_s: f64,
     /// Extra damping rate during the settle only [1/s] (switched off at t = 0).
     #[serde(default = "default_settle_damping")]
     pub settle_damping_per_s: f64,
@@ -95,7 +99,10 @@ fn default_duration() -> f64 {
     0.5
 }
 fn default_settle() -> f64 {
-    2.0
+    1.0
+}
+fn default_settle_max() -> f64 {
+    6.0
 }
 fn default_settle_damping() -> f64 {
     20.0
@@ -117,6 +124,7 @@ impl ScenarioSpec {
             dt_s: default_dt(),
             duration_s: default_duration(),
             settle_s: default_settle(),
+            settle_max_s: default_settle_max(),
             settle_damping_per_s: default_settle_damping(),
             method: Method::Impulse,
             joint_neutral: None,
@@ -128,7 +136,7 @@ impl ScenarioSpec {
     }
 
     /// Apply one `key=value` override (`--set`). Keys: `dt_s`, `duration_s`, `settle_s`,
-    /// `settle_damping_per_s`, `method` (impulse|multibody), `joint_neutral` (deck|posture),
+    /// `settle_max_s`, `settle_damping_per_s`, `method` (impulse|multibody), `joint_neutral` (deck|posture),
     /// `belt_slack_m`, `belt_slack_in`, `cushion_scale`, `segment_contacts` (true|false),
     /// `pitch.<SEGMENT>_deg`.
     pub fn set(&mut self, kv: &str) -> Result<()> {
@@ -143,6 +151,7 @@ impl ScenarioSpec {
             "dt_s" => self.dt_s = num()?,
             "duration_s" => self.duration_s = num()?,
             "settle_s" => self.settle_s = num()?,
+            "settle_max_s" => self.settle_max_s = num()?,
             "settle_damping_per_s" => self.settle_damping_per_s = num()?,
             "belt_slack_m" => self.belt_slack_m = Some(num()?),
             "belt_slack_in" => self.belt_slack_m = Some(num()? * INCH),
@@ -176,7 +185,7 @@ impl ScenarioSpec {
                     self.pitch_deg.insert(seg.to_string(), num()?);
                 } else {
                     return Err(bad(format!(
-                        "unknown key `{k}` (known: dt_s, duration_s, settle_s, settle_damping_per_s, method, joint_neutral, belt_slack_m, belt_slack_in, cushion_scale, segment_contacts, pitch.<SEGMENT>_deg)"
+                        "unknown key `{k}` (known: dt_s, duration_s, settle_s, settle_max_s, settle_damping_per_s, method, joint_neutral, belt_slack_m, belt_slack_in, cushion_scale, segment_contacts, pitch.<SEGMENT>_deg)"
                     )));
                 }
             }
@@ -191,6 +200,7 @@ impl ScenarioSpec {
         pos("dt_s", self.dt_s)?;
         pos("duration_s", self.duration_s)?;
         nonneg("settle_s", self.settle_s)?;
+        nonneg("settle_max_s", self.settle_max_s)?;
         nonneg("settle_damping_per_s", self.settle_damping_per_s)?;
         pos("cushion_scale", self.cushion_scale)?;
         if self.dt_s > 1e-3 {
