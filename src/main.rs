@@ -1,7 +1,7 @@
 //! `egress` command line: a thin clap dispatcher over the library's commands.
 
 use clap::{Parser, Subcommand};
-use egress::commands::{dri_cmd, fit_cmd, lumped_cmd, paper_cmd, reduce_cmd, simulate_cmd};
+use egress::commands::{dri_cmd, fit_cmd, lumped_cmd, paper_cmd, reduce_cmd, simulate_cmd, validate_cmd};
 
 /// egress: what an ejection seat does to the person in it.
 #[derive(Parser, Debug)]
@@ -15,6 +15,8 @@ struct Cli {
 enum Command {
     /// Simulate the multibody occupant in a seat on a pulse (default: GEBOD 50th male, ACES II seat).
     Simulate(simulate_cmd::SimulateArgs),
+    /// Multibody validation report: convergence, lumped fits vs Table 2, Hybrid III vs Table 1.
+    ValidateMultibody(validate_cmd::ValidateArgs),
     /// Reproduce the seed paper: Table 1 tower tests vs the Table 2 bilinear model (the default job).
     Paper(paper_cmd::PaperArgs),
     /// Simulate a lumped parameter file on a seat pulse.
@@ -41,6 +43,7 @@ fn main() {
     };
     let result = match &cli.command {
         Command::Simulate(a) => simulate_cmd::run(a),
+        Command::ValidateMultibody(a) => validate_cmd::run(a),
         Command::Paper(a) => paper_cmd::run(a),
         Command::Lumped(a) => lumped_cmd::run(a),
         Command::Reduce(a) => reduce_cmd::run(a),

@@ -8,3 +8,4 @@ pub mod paper_cmd;
 pub mod pulse_input;
 pub mod reduce_cmd;
 pub mod simulate_cmd;
+pub mod validate_cmd;

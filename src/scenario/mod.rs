@@ -8,6 +8,7 @@ pub mod loads;
 pub mod settle;
 pub mod simulate;
 pub mod spec;
+pub mod validation;
 
 pub use build::{build, Scenario};
 pub use settle::{settle, SettleStats};

@@ -1,0 +1,77 @@
+//! Issue 3 acceptance on the full ATB occupant in the ACES II seat: settle (item 3), convergence and
+//! method agreement (item 2), determinism (item 9), bad input (item 8).
+
+use egress::scenario::convergence::convergence;
+use egress::scenario::{build, settle, simulate, ScenarioSpec};
+use rayon::prelude::*;
+
+fn default_spec() -> ScenarioSpec {
+    ScenarioSpec::default_for("gebod-50m", "aces2")
+}
+
+#[test]
+fn settled_occupant_is_at_rest_and_carried_by_seat_floor_and_belts() {
+    for occ in ["gebod-50m", "atb-95m"] {
+        let spec = ScenarioSpec::default_for(occ, "aces2");
+        let sc = build(&spec, "test").unwrap();
+        let (_, st) = settle(&sc, spec.settle_max_s).unwrap();
+        eprintln!("{occ}: {st:?}");
+        assert!(st.cg_speed_m_s < 1e-3, "{occ}: C.G. speed {} m/s", st.cg_speed_m_s);
+        assert!(st.support_error < 0.01, "{occ}: support {} N vs weight {} N", st.support_n, st.weight_n);
+        assert!(st.floor_share > 0.0 && st.floor_share < 0.2, "{occ}: floor share {}", st.floor_share);
+    }
+}
+
+#[test]
+fn halving_the_step_and_exact_joints_change_the_cg_by_under_one_percent() {
+    let c = convergence(&default_spec()).unwrap();
+    eprintln!("{}", serde_json::to_string_pretty(&c).unwrap());
+    for cmp in &c.comparisons {
+        assert!(cmp.peak_change < 0.01, "{}: peak changes {:.3} %", cmp.label, cmp.peak_change * 100.0);
+        assert!(cmp.rms_of_peak < 0.01, "{}: RMS {:.3} % of peak", cmp.label, cmp.rms_of_peak * 100.0);
+    }
+    // the peak is a real compression of the order of the paper's ~1.25 in, not a degenerate run
+    assert!(c.runs[0].peak_m > 0.01 && c.runs[0].peak_m < 0.08, "peak {}", c.runs[0].peak_m);
+}
+
+#[test]
+fn same_scenario_same_bits_also_in_parallel() {
+    let mut spec = default_spec();
+    spec.duration_s = 0.1;
+    let fp = |s: &egress::scenario::Simulation| {
+        let mut v = s.record.fingerprint();
+        v.extend(s.cg_disp_m.iter().map(|x| x.to_bits()));
+        v.extend(s.lumbar.axial_compression_n.iter().map(|x| x.to_bits()));
+        v
+    };
+    let a = fp(&simulate(&spec, "a").unwrap());
+    let b = fp(&simulate(&spec, "b").unwrap());
+    assert_eq!(a, b, "two serial runs differ");
+    let par: Vec<Vec<u64>> = (0..2).into_par_iter().map(|_| fp(&simulate(&spec, "p").unwrap())).collect();
+    assert!(par.iter().all(|p| *p == a), "parallel runs differ");
+}
+
+#[test]
+fn scenario_bad_input_is_a_clear_error() {
+    let mut spec = default_spec();
+    let e = spec.set("belt_slak_in=1").unwrap_err().to_string();
+    assert!(e.contains("belt_slak_in") && e.contains("unknown key"), "{e}");
+    let e = spec.set("dt_s=abc").unwrap_err().to_string();
+    assert!(e.contains("dt_s"), "{e}");
+    let mut s2 = default_spec();
+    s2.occupant = "nobody-50m".into();
+    let e = build(&s2, "t").unwrap_err();
+    assert_eq!(e.exit_code(), 2, "{e}");
+    let mut s3 = default_spec();
+    s3.cushion_scale = -1.0;
+    let e = build(&s3, "t").unwrap_err().to_string();
+    assert!(e.contains("cushion_scale"), "{e}");
+    let mut s4 = default_spec();
+    s4.pitch_deg.insert("XX".into(), 5.0);
+    let e = build(&s4, "t").unwrap_err().to_string();
+    assert!(e.contains("XX"), "{e}");
+    // RON scenario with an unknown field: file, line and column
+    let text = "(\n  occupant: \"gebod-50m\",\n  seat: \"aces2\",\n  dt: 1e-4,\n)";
+    let e = egress::ron_io::parse_ron::<ScenarioSpec>("s.ron", text).unwrap_err().to_string();
+    assert!(e.starts_with("s.ron:4:"), "{e}");
+}
