@@ -1,0 +1,28 @@
+//! Issue 3, item 7: 0.5 s of the default ACES II run (GEBOD 50th male, impulse joints, dt = 1e-4 s, the
+//! step that meets the convergence criterion) from the settled state, one core. Target < 0.1 s; the
+//! peer figure (MuJoCo 4.0.1, comparable 16-body seated occupant, 1e-4 s): 0.135 s. The settle (done once
+//! per scenario, reused by every run) is benchmarked separately. Results: `validation/multibody/README.md`.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use egress::multibody::run;
+use egress::scenario::{build, settle, ScenarioSpec};
+
+fn benches(c: &mut Criterion) {
+    let spec = ScenarioSpec::default_for("gebod-50m", "aces2");
+    let sc = build(&spec, "bench").unwrap();
+    let (settled, _) = settle(&sc, spec.settle_max_s).unwrap();
+    let mut s = settled.settings;
+    s.record_bodies = false;
+    let mut g = c.benchmark_group("multibody");
+    g.sample_size(10);
+    g.bench_function("aces2_gebod50m_0.5s_dt1e-4_impulse", |b| b.iter(|| run(&settled.assembly, &s).unwrap()));
+    let mut sm = s;
+    sm.method = egress::multibody::JointMethod::Multibody;
+    sm.duration_s = 0.05;
+    g.bench_function("aces2_gebod50m_0.05s_dt1e-4_multibody", |b| b.iter(|| run(&settled.assembly, &sm).unwrap()));
+    g.bench_function("settle_gebod50m_aces2", |b| b.iter(|| settle(&sc, spec.settle_max_s).unwrap()));
+    g.finish();
+}
+
+criterion_group!(group, benches);
+criterion_main!(group);
