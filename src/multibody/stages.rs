@@ -140,7 +140,11 @@ pub fn contacts(a: &Assembly, s: &mut State) {
         let e1 = ellipsoid_at(&ka, &d.bodies[ba].ellipsoids[ec.ellipsoid_a]);
         let e2 = ellipsoid_at(&kb, &d.bodies[bb].ellipsoids[ec.ellipsoid_b]);
         let (state, guess) = &mut s.ellipsoid_contacts[k];
-        let Some(pen) = ellipsoid_ellipsoid_from(&e1, &e2, *guess) else {
+        // bounding spheres apart: no contact (skips the iterative depth search for most pairs)
+        let reach = e1.semi_axes.max() + e2.semi_axes.max();
+        let apart = (e1.centre - e2.centre).norm_squared() > reach * reach;
+        let found = if apart { None } else { ellipsoid_ellipsoid_from(&e1, &e2, *guess) };
+        let Some(pen) = found else {
             ec.law.step(state, 0.0, 0.0);
             continue;
         };
