@@ -12,6 +12,7 @@ pub mod output;
 pub mod paper;
 pub mod plot;
 pub mod reduce;
+pub mod residual;
 pub mod testdata;
 pub mod units;
 pub mod body;

@@ -1,0 +1,149 @@
+//! Noise model of a reduced C.G. displacement and GLS whitening.
+//!
+//! The displacement comes from double integration of (occupant - seat) acceleration, and the model is
+//! driven by the *measured* seat acceleration, so both channels' noise enters the residual
+//! `r = model - data` through different kernels (white accelerometer noise of variance `s^2` per sample
+//! at interval `h` has intensity `q = s^2 h`):
+//!
+//! * occupant channel: `r = -int int n_o`, impulse kernel `k_o(tau) = -tau`;
+//! * seat channel: `r = -H n_s + int int n_s`, kernel `k_s(tau) = tau - x_imp(tau)`, `x_imp` the impulse
+//!   response of the (linearised, first-phase) oscillator; near resonance this *amplifies* seat noise,
+//!   which an iid or a plain double-integral model misses;
+//! * pre-trigger mean removal leaves each channel with a constant error of variance `s^2/n_pre`:
+//!   rank-one terms `t^2/2` (occupant) and `t^2/2 - x_step(t)` (seat);
+//! * a white floor `sigma_disp` (digitizing of a displacement record; for accelerometer data a tiny
+//!   numerical floor).
+//!
+//! `Sigma = q_o K_o K_o^T + q_s K_s K_s^T + (s_o^2/n_pre) c_o c_o^T + (s_s^2/n_pre) c_s c_s^T + sigma_disp^2 I`
+//! on a sub-grid of the samples (every `step`-th sample after t = 0; the noise and the signals are
+//! smooth, so a grid of ~200 points per test keeps the information and makes the dense Cholesky cheap).
+//! The kernel products are computed by midpoint quadrature at half the grid spacing. Whitening is
+//! `e = L^-1 r` with `Sigma = L L^T`; the leading `m` rows of `L` whiten the first `m` grid points
+//! alone (used for the held-out early/late split).
+
+use nalgebra::DMatrix;
+use serde::Serialize;
+
+use crate::lumped::exact::Oscillator;
+use crate::{Error, Result};
+
+/// Noise parameters of one test.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct NoiseParams {
+    /// Occupant-channel white noise, standard deviation per sample [m/s^2].
+    pub sigma_occ_mps2: f64,
+    /// Seat-channel white noise, standard deviation per sample [m/s^2].
+    pub sigma_seat_mps2: f64,
+    /// Sample interval of the accelerometer record [s].
+    pub dt_s: f64,
+    /// Number of pre-trigger samples whose mean was removed (0: no mean removal term).
+    pub n_pretrigger: usize,
+    /// White displacement floor [m].
+    pub sigma_disp_m: f64,
+    /// Where the values come from (`pretrigger` or `assumed`).
+    pub source: &'static str,
+}
+
+impl NoiseParams {
+    /// Estimate from the pre-trigger window (t < 0) of the raw pair: sample standard deviation of each
+    /// channel (quantisation included). `src` names the file in errors.
+    pub fn from_pretrigger(src: &str, time_s: &[f64], seat: &[f64], occ: &[f64]) -> Result<NoiseParams> {
+        let n = time_s.partition_point(|&t| t < 0.0);
+        if n < 20 {
+            return Err(Error::input(src, format!("the noise model needs a pre-trigger window (t < 0) of at least 20 samples, found {n}")));
+        }
+        let sd = |x: &[f64]| {
+            let m = x.iter().sum::<f64>() / x.len() as f64;
+            (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (x.len() - 1) as f64).sqrt()
+        };
+        let dt = (time_s[time_s.len() - 1] - time_s[0]) / (time_s.len() - 1) as f64;
+        let so = sd(&occ[..n]);
+        let ss = sd(&seat[..n]);
+        if !(so > 0.0 && ss > 0.0) {
+            return Err(Error::input(src, "pre-trigger window has zero variance on a channel: the noise model cannot be estimated (add --sigma-accel)"));
+        }
+        Ok(NoiseParams { sigma_occ_mps2: so, sigma_seat_mps2: ss, dt_s: dt, n_pretrigger: n, sigma_disp_m: 1e-7, source: "pretrigger" })
+    }
+}
+
+/// The whitening operator of one test on its grid.
+#[derive(Debug, Clone)]
+pub struct Whitener {
+    /// Cholesky factor (lower) of the grid covariance, row-major, `m x m`.
+    rows: Vec<f64>,
+    m: usize,
+}
+
+impl Whitener {
+    /// Build for grid times `tg` (all > 0, increasing, uniform spacing) with the baseline oscillator
+    /// (first phase) `osc`.
+    pub fn build(np: &NoiseParams, tg: &[f64], osc: Oscillator) -> Result<Whitener> {
+        let m = tg.len();
+        let dg = if m > 1 { tg[1] - tg[0] } else { tg[0] };
+        let du = dg / 2.0;
+        let tmax = tg[m - 1];
+        let nq = (tmax / du).ceil() as usize;
+        let ko = |tau: f64| -tau;
+        let ks = |tau: f64| tau - osc.transition(tau).e[0][1];
+        let mut go = DMatrix::zeros(m, nq);
+        let mut gs = DMatrix::zeros(m, nq);
+        let sq = du.sqrt();
+        // kernels on the lattice tau = t_j - u_l
+        for j in 0..m {
+            for l in 0..nq {
+                let u = (l as f64 + 0.5) * du;
+                if u >= tg[j] {
+                    break;
+                }
+                let tau = tg[j] - u;
+                go[(j, l)] = ko(tau) * sq;
+                gs[(j, l)] = ks(tau) * sq;
+            }
+        }
+        let qo = np.sigma_occ_mps2.powi(2) * np.dt_s;
+        let qs = np.sigma_seat_mps2.powi(2) * np.dt_s;
+        let mut cov = &go * go.transpose() * qo + &gs * gs.transpose() * qs;
+        if np.n_pretrigger > 0 {
+            let n = np.n_pretrigger as f64;
+            let co: Vec<f64> = tg.iter().map(|t| t * t / 2.0).collect();
+            let cs: Vec<f64> = tg.iter().map(|&t| t * t / 2.0 - (1.0 - osc.transition(t).e[0][0]) / osc.w2).collect();
+            let (vo, vs) = (np.sigma_occ_mps2.powi(2) / n, np.sigma_seat_mps2.powi(2) / n);
+            for j in 0..m {
+                for k in 0..m {
+                    cov[(j, k)] += vo * co[j] * co[k] + vs * cs[j] * cs[k];
+                }
+            }
+        }
+        for j in 0..m {
+            cov[(j, j)] += np.sigma_disp_m.powi(2);
+        }
+        let ch = cov.cholesky().ok_or_else(|| Error::Numerical("noise covariance is not positive definite".into()))?;
+        let l = ch.l();
+        let mut rows = vec![0.0; m * m];
+        for i in 0..m {
+            for k in 0..=i {
+                rows[i * m + k] = l[(i, k)];
+            }
+        }
+        Ok(Whitener { rows, m })
+    }
+
+    /// Grid size.
+    pub fn len(&self) -> usize {
+        self.m
+    }
+
+    /// True when the grid is empty.
+    pub fn is_empty(&self) -> bool {
+        self.m == 0
+    }
+
+    /// Whiten the first `m` entries of `r` into `out[..m]` (forward substitution with the leading block).
+    pub fn whiten(&self, r: &[f64], m: usize, out: &mut [f64]) {
+        for i in 0..m {
+            let row = &self.rows[i * self.m..i * self.m + i + 1];
+            let s: f64 = row[..i].iter().zip(&out[..i]).map(|(a, b)| a * b).sum();
+            out[i] = (r[i] - s) / row[i];
+        }
+    }
+}
