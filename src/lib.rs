@@ -4,6 +4,7 @@
 //! immutable models in SI -> mutable simulation state -> ordered stages per step -> recorded outputs.
 
 pub mod cfc;
+pub mod commands;
 pub mod error;
 pub mod fit;
 pub mod forces;

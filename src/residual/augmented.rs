@@ -101,7 +101,8 @@ impl AugmentedModel {
         let mut w2 = c.w22.max(c.w21);
         let p = &self.phys;
         if let Some(b) = p.stiffening {
-            w2 *= 1.0 + 3.0 * b.abs() * (0.1 / STIFFENING_DREF_M).powi(2).min(25.0);
+            // tangent stiffness at 60 mm of compression (beyond any seat cushion's travel)
+            w2 *= 1.0 + 3.0 * b.abs() * (0.06 / STIFFENING_DREF_M).powi(2);
         }
         if let Some(h) = p.hysteresis {
             w2 += c.w21 * h;

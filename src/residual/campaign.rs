@@ -31,7 +31,9 @@ pub struct Prepared {
     pub noise: NoiseParams,
     /// GLS whitener on the grid (set by [`Prepared::set_whitener`]).
     pub w: Option<Whitener>,
-    /// Measurement regressors at full rate: `t^2/2`, `t^3/6`, `V_s`, `X_s`.
+    /// Measurement regressors at full rate: `t^2/2`, `t^3/6`, occupant velocity `V_s + d'` and
+    /// occupant displacement `X_s + d` (the delay and the gain act on the occupant channel; `d'` and `d`
+    /// are the measured ones).
     pub phi: [Vec<f64>; 4],
     /// Grid rows in the early (training) part of the record.
     pub m_early: usize,
@@ -73,6 +75,14 @@ impl Prepared {
         let m_early = grid.iter().filter(|&&i| t[i] <= split * t_end).count();
         let vs = cumtrapz(&t, &a);
         let xs = cumtrapz(&t, &vs);
+        let dv: Vec<f64> = (0..n)
+            .map(|i| {
+                let (lo, hi) = (i.saturating_sub(1), (i + 1).min(n - 1));
+                (d[hi] - d[lo]) / (t[hi] - t[lo])
+            })
+            .collect();
+        let vs: Vec<f64> = vs.iter().zip(&dv).map(|(a, b)| a + b).collect();
+        let xs: Vec<f64> = xs.iter().zip(&d).map(|(a, b)| a + b).collect();
         let phi = [t.iter().map(|x| x * x / 2.0).collect(), t.iter().map(|x| x * x * x / 6.0).collect(), vs, xs];
         Ok(Prepared { name: name.into(), t, a, d, grid, noise, w: None, phi, m_early })
     }
@@ -345,26 +355,34 @@ pub struct SpecFit {
     pub n: usize,
 }
 
-/// Fit `spec` on `uses` from the best of `starts` (by whitened RSS), bounded LM.
-pub fn fit_spec(uses: &[Use], spec: &Spec, starts: &[Vec<f64>], dmax: f64, w1: f64, iters: usize) -> SpecFit {
+/// Fit `spec` on `uses` from the best of `starts`, bounded LM. With several starts each gets a short
+/// LM run (15 iterations: parameters that exist only under the alternative make the surface
+/// multi-modal) and the best is refined; `restarts` extra LM runs follow while the whitened RSS still
+/// improves by more than 1e-6 relative.
+pub fn fit_spec_with(uses: &[Use], spec: &Spec, starts: &[Vec<f64>], dmax: f64, w1: f64, iters: usize, restarts: usize) -> SpecFit {
     let prob = GlsProblem::new(uses.to_vec(), spec);
     let (lo, hi, sc) = spec.bounds(dmax, w1);
-    let mut r = vec![0.0; prob.n_residuals()];
-    let mut best: Option<(f64, Vec<f64>)> = None;
+    let opts = |n: usize| LmOptions { max_iters: n, ..LmOptions::default() };
+    let mut best: Option<crate::fit::lm::LmResult> = None;
     for s in starts {
         let s: Vec<f64> = s.iter().enumerate().map(|(j, v)| v.clamp(lo[j], hi[j])).collect();
-        prob.residuals(&s, &mut r);
-        let f: f64 = r.iter().map(|x| x * x).sum();
-        if best.as_ref().map_or(true, |b| f < b.0) {
-            best = Some((f, s));
+        let r = if starts.len() > 1 {
+            minimize(&prob, &s, &lo, &hi, &sc, &opts(15))
+        } else {
+            minimize(&prob, &s, &lo, &hi, &sc, &opts(iters))
+        };
+        if best.as_ref().map_or(true, |b| r.sse < b.sse) {
+            best = Some(r);
         }
     }
-    let (_, p0) = best.expect("at least one start");
-    // LM restarts (fresh damping and Jacobian) until the whitened RSS stops improving: a nested
-    // candidate must not win merely because its fit ran longer than the model it is compared with.
-    let mut res = minimize(&prob, &p0, &lo, &hi, &sc, &LmOptions { max_iters: iters, ..LmOptions::default() });
-    for _ in 0..6 {
-        let again = minimize(&prob, &res.p, &lo, &hi, &sc, &LmOptions { max_iters: iters, ..LmOptions::default() });
+    let mut res = best.expect("at least one start");
+    if starts.len() > 1 {
+        res = minimize(&prob, &res.p, &lo, &hi, &sc, &opts(iters));
+    }
+    // a nested candidate must not win merely because its fit ran longer than the model it is
+    // compared with: restart (fresh damping and Jacobian) while the RSS still improves
+    for _ in 0..restarts {
+        let again = minimize(&prob, &res.p, &lo, &hi, &sc, &opts(iters));
         let gain = (res.sse - again.sse) / res.sse.max(1e-300);
         if again.sse < res.sse {
             res = again;
@@ -374,6 +392,11 @@ pub fn fit_spec(uses: &[Use], spec: &Spec, starts: &[Vec<f64>], dmax: f64, w1: f
         }
     }
     SpecFit { spec: spec.clone(), p: res.p, rss_w: res.sse, n: prob.n_residuals() }
+}
+
+/// [`fit_spec_with`] with up to 3 restarts.
+pub fn fit_spec(uses: &[Use], spec: &Spec, starts: &[Vec<f64>], dmax: f64, w1: f64, iters: usize) -> SpecFit {
+    fit_spec_with(uses, spec, starts, dmax, w1, iters, 3)
 }
 
 /// Whitened Gauss-Newton standard errors of the LM parameters at `fit` (central differences).
@@ -438,14 +461,14 @@ pub fn heldout(tests: &[Prepared], spec: &Spec, fit_p: &[f64], dmax: f64, w1: f6
     };
     let parts: Vec<(f64, usize, f64)> = if tests.len() == 1 {
         let u = [Use { test: &tests[0], rows: tests[0].m_early }];
-        let f = fit_spec(&u, spec, &[fit_p.to_vec()], dmax, w1, 40);
+        let f = fit_spec_with(&u, spec, &[fit_p.to_vec()], dmax, w1, 40, 0);
         vec![eval(&tests[0], &f.p, true)]
     } else {
         (0..tests.len())
             .into_par_iter()
             .map(|i| {
                 let uses: Vec<Use> = tests.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, t)| Use { test: t, rows: t.grid.len() }).collect();
-                let f = fit_spec(&uses, spec, &[fit_p.to_vec()], dmax, w1, 30);
+                let f = fit_spec_with(&uses, spec, &[fit_p.to_vec()], dmax, w1, 30, 0);
                 eval(&tests[i], &f.p, false)
             })
             .collect()

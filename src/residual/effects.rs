@@ -9,10 +9,10 @@
 //!   - `accel_bias`: `phi = t^2/2` (a zero shift of the relative channel after the trigger, so the
 //!     pre-trigger mean does not remove it); `c` in m/s^2.
 //!   - `bias_drift`: `phi = t^3/6` (a bias growing linearly from the trigger); `c` in m/s^3.
-//!   - `time_offset`: `phi = V_s(t) = int A` (first-order effect of a delay between the channels);
-//!     `c = -tau` in s for a delay `tau` of the occupant channel.
-//!   - `gain_error`: `phi = X_s(t) = int int A` (sensitivity error `g` of the occupant channel:
-//!     `(1+g) a_occ - a_seat ~ rel + g a_seat`); `c = g`.
+//!   - `time_offset`: `phi = V_occ(t) = int A + d'` (first-order effect of a delay `tau` of the
+//!     occupant channel: `a_occ(t - tau) ~ a_occ - tau a_occ'`); `c = -tau` in s.
+//!   - `gain_error`: `phi = X_occ(t) = int int A + d` (sensitivity error `g` of the occupant channel:
+//!     `(1+g) a_occ - a_seat = rel + g a_occ`); `c = g`.
 //! * **Physical effects** (shared by the campaign, enter the dynamics; see
 //!   [`super::augmented`] for the equations). Parameters, in the order of [`Effect::param_names`]:
 //!   - `stiffening` `[beta]`: spring `+ w1^2 beta x^3 / d_ref^2`, `d_ref` = 1 in.
@@ -138,8 +138,8 @@ impl Effect {
             Effect::Hysteresis => vec![(0.0, 20.0)],
             Effect::QuadraticDamping => vec![(0.0, 2000.0)],
             Effect::CoulombFriction => vec![(0.0, 50.0)],
-            Effect::Viscoelastic => vec![(0.0, 10.0), (5e-4, 0.5)],
-            Effect::SecondMode => vec![(0.0, 3.0), (1.2 * w1, 20.0 * w1), (0.01, 1.5)],
+            Effect::Viscoelastic => vec![(0.0, 10.0), (2e-3, 0.5)],
+            Effect::SecondMode => vec![(0.0, 3.0), (1.2 * w1, 10.0 * w1), (0.01, 1.5)],
             Effect::Separation => vec![(0.0, 100.0)],
             Effect::BeltSlack => vec![(0.0, 50.0), (0.0, 0.1)],
             _ => vec![],
@@ -164,10 +164,10 @@ impl Effect {
     /// Davies' problem; the best start by whitened RSS is refined).
     pub fn starts(self, w1: f64) -> Vec<Vec<f64>> {
         match self {
-            Effect::Stiffening => vec![vec![0.05]],
-            Effect::Hysteresis => vec![vec![0.1]],
-            Effect::QuadraticDamping => vec![vec![2.0]],
-            Effect::CoulombFriction => vec![vec![0.3]],
+            Effect::Stiffening => [0.05, 0.3, 1.0, 3.0].iter().map(|&b| vec![b]).collect(),
+            Effect::Hysteresis => [0.1, 0.5, 1.5, 4.0].iter().map(|&h| vec![h]).collect(),
+            Effect::QuadraticDamping => [2.0, 10.0, 50.0].iter().map(|&q| vec![q]).collect(),
+            Effect::CoulombFriction => [0.3, 1.0, 3.0].iter().map(|&m| vec![m]).collect(),
             Effect::Viscoelastic => [0.003, 0.01, 0.03, 0.1].iter().map(|&t| vec![0.1, t]).collect(),
             Effect::SecondMode => [1.6, 2.5, 4.0, 7.0].iter().map(|&r| vec![0.05, r * w1, 0.15]).collect(),
             Effect::Separation => [2.0, 5.0, 10.0, 20.0, 100.0].iter().map(|&p| vec![p]).collect(),
@@ -181,8 +181,8 @@ impl Effect {
         match self {
             Effect::AccelBias => "parabola t^2/2 from the trigger, unrelated to A",
             Effect::BiasDrift => "cubic t^3/6 growth",
-            Effect::TimeOffset => "follows seat velocity: ramps during thrust, flat after",
-            Effect::GainError => "follows seat displacement (metres of travel)",
+            Effect::TimeOffset => "follows occupant velocity: ramps during thrust, flat after",
+            Effect::GainError => "follows occupant displacement (metres of travel)",
             Effect::Stiffening => "odd error peaking at maximum compression",
             Effect::Hysteresis => "small on loading, grows after peak compression; wrong rebound",
             Effect::QuadraticDamping => "weak; damping that grows with velocity amplitude",

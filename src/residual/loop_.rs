@@ -10,7 +10,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::campaign::{fit_spec, heldout, plain_residual, std_errors, GlsProblem, HeldOut, Prepared, Spec, SpecFit, Use};
+use super::campaign::{fit_spec, fit_spec_with, heldout, plain_residual, std_errors, GlsProblem, HeldOut, Prepared, Spec, SpecFit, Use};
 use super::diagnose::{diagnose, Diagnostics};
 use super::effects::Effect;
 use super::gates::{first_failed, significance, GateConfig, Significance, AMBIGUITY_COSINE};
@@ -220,6 +220,7 @@ fn summary(tests: &[Prepared], fit: &SpecFit) -> (ErrorSummary, Vec<(f64, f64)>,
     let coefs = prob.coefficients(&fit.p);
     let u: Vec<Vec<f64>> = tests.iter().map(|t| t.grid.iter().map(|&g| t.a[g]).collect()).collect();
     let diag = diagnose(&e, &u);
+    let rss: f64 = e.iter().flatten().map(|x| x * x).sum();
     let (mut ss, mut n, mut pk) = (0.0, 0usize, 0.0f64);
     let mut per = Vec::new();
     let mut curves = Vec::new();
@@ -233,7 +234,7 @@ fn summary(tests: &[Prepared], fit: &SpecFit) -> (ErrorSummary, Vec<(f64, f64)>,
         per.push(((s / r.len() as f64).sqrt(), p));
         curves.push(t.grid.iter().map(|&g| r[g]).collect());
     }
-    (ErrorSummary { rms_error_m: (ss / n as f64).sqrt(), peak_error_m: pk, whitened_rss: fit.rss_w, diagnostics: diag }, per, curves)
+    (ErrorSummary { rms_error_m: (ss / n as f64).sqrt(), peak_error_m: pk, whitened_rss: rss, diagnostics: diag }, per, curves)
 }
 
 fn cosine(a: &[f64], b: &[f64]) -> f64 {
@@ -261,8 +262,8 @@ pub fn run_loop(mut tests: Vec<Prepared>, mass_kg: f64, o: &LoopOptions) -> Resu
     for t in tests.iter_mut() {
         t.set_whitener(osc)?;
     }
-    let tests = tests;
     let dmax = dmax_of(&tests);
+    let mut wosc = osc;
     let uses = full_uses(&tests);
     let base_spec = Spec { kind: o.kind, damping: o.damping, mass_kg, effects: vec![] };
     let baseline = fit_spec(&uses, &base_spec, &[start], dmax, w1, 200);
@@ -273,7 +274,23 @@ pub fn run_loop(mut tests: Vec<Prepared>, mass_kg: f64, o: &LoopOptions) -> Resu
     let mut ambiguous = Vec::new();
     let mut candidates = Vec::new();
     let mut notes = Vec::new();
+    drop(uses);
     for round in 1..=o.k_max {
+        // the seat-noise kernel follows the current model's first phase: rebuild the whiteners when it
+        // moved by more than 2 %, and refit the current model under them (candidates of a round are
+        // always compared under one noise model)
+        let (cw, cz) = (current.spec.w1(&current.p), current.p[current.spec.n_base() - 1]);
+        let (ww, wz) = (wosc.w2.sqrt(), wosc.c / (2.0 * wosc.w2.sqrt()));
+        if round > 1 && ((cw - ww).abs() > 0.02 * ww || (cz - wz).abs() > 0.02 * wz.max(0.05)) {
+            wosc = Oscillator { c: 2.0 * cz * cw, w2: cw * cw };
+            for t in tests.iter_mut() {
+                t.set_whitener(wosc)?;
+            }
+            current = fit_spec(&full_uses(&tests), &current.spec, &[current.p.clone()], dmax, w1, 100);
+            current_ho = heldout(&tests, &current.spec, &current.p, dmax, w1);
+            notes.push(format!("round {round}: noise model rebuilt for w1 = {cw:.1} rad/s, zeta = {cz:.3}"));
+        }
+        let uses = full_uses(&tests);
         let cands: Vec<Effect> = o.library.iter().copied().filter(|e| !current.spec.effects.contains(e)).collect();
         if cands.is_empty() {
             break;
@@ -302,7 +319,7 @@ pub fn run_loop(mut tests: Vec<Prepared>, mass_kg: f64, o: &LoopOptions) -> Resu
                         v
                     })
                     .collect();
-                let f = fit_spec(&uses, &spec, &starts, dmax, w1, 100);
+                let f = fit_spec_with(&uses, &spec, &starts, dmax, w1, 60, 2);
                 let df = if e.is_measurement() { tests.len() } else { e.param_names().len() };
                 let s = significance(current.rss_w, f.rss_w, current.n, df, k, &o.gates);
                 let wald = if e.is_measurement() || e == Effect::Separation || !(s.p_value < s.p_threshold) {
@@ -327,7 +344,10 @@ pub fn run_loop(mut tests: Vec<Prepared>, mass_kg: f64, o: &LoopOptions) -> Resu
             let (e, f, s, wald, _) = &fits[i];
             let mut ho = None;
             let pre = first_failed(s, *wald, Some((1.0, 0.0)), &o.gates);
-            if pre.is_none() && evaluated < o.max_heldout {
+            // held-out evaluation (the expensive gate): best-first, and once one candidate has passed
+            // only for rivals inside the ambiguity window
+            let in_window = passing.first().map_or(true, |&b| s.delta_bic - fits[b].2.delta_bic < o.gates.ambiguity_dbic);
+            if pre.is_none() && evaluated < o.max_heldout && in_window {
                 evaluated += 1;
                 let h = heldout(&tests, &f.spec, &f.p, dmax, w1);
                 ho = Some((current_ho.rms_m, h.rms_m));
@@ -375,6 +395,7 @@ pub fn run_loop(mut tests: Vec<Prepared>, mass_kg: f64, o: &LoopOptions) -> Resu
         "unexplained"
     };
     let parameters = parameters(&tests, &current);
+    let tests = &tests;
     let test_errs = tests
         .iter()
         .zip(b_per.iter().zip(&f_per))

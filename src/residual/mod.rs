@@ -3,12 +3,14 @@
 //! and the measured acceptance numbers.
 
 pub mod augmented;
+pub mod bench;
 pub mod campaign;
 pub mod diagnose;
 pub mod effects;
 pub mod gates;
 pub mod loop_;
 pub mod noise;
+pub mod report;
 pub mod synth;
 
 pub use effects::Effect;

@@ -13,7 +13,7 @@
 //! sign for the signed measurement effects: `accel_bias` 0.02 g; `bias_drift` 0.1 g/s; `time_offset`
 //! 0.5 ms delay; `gain_error` 0.5 %; `stiffening` beta 0.5; `hysteresis` h 1.0; `quadratic_damping`
 //! q 30 /m; `coulomb_friction` 0.3 g; `viscoelastic` k_m 0.5, tau 10 ms; `second_mode` mass ratio 0.25,
-//! 20 Hz, zeta 0.1; `separation` 1 g preload; `belt_slack` kb 3, slack 0.25 in. Out of library:
+//! 12 Hz, zeta 0.1 (a torso mode above the 8 Hz cushion mode); `separation` 1 g preload; `belt_slack` kb 3, slack 0.25 in. Out of library:
 //! `pan_resonance`, a seat-pan mode (30 Hz, zeta 0.1) between the seat accelerometer and the cushion:
 //! the cushion base moves by `p`, `p'' + 2 z w p' + w^2 p = -A`, the occupant is driven by `A + p''`,
 //! and the measured relative displacement includes `p`.
@@ -111,11 +111,11 @@ fn physical_params(e: Effect, scale: f64, w1: f64) -> (PhysParams, Vec<f64>) {
     let mut p = PhysParams::default();
     let v = match e {
         Effect::Stiffening => vec![0.5 * scale],
-        Effect::Hysteresis => vec![1.0 * scale],
+        Effect::Hysteresis => vec![0.3 * scale],
         Effect::QuadraticDamping => vec![30.0 * scale],
         Effect::CoulombFriction => vec![0.3 * G * scale],
         Effect::Viscoelastic => vec![0.5 * scale, 0.01],
-        Effect::SecondMode => vec![0.25 * scale, 2.0 * std::f64::consts::PI * 20.0, 0.1],
+        Effect::SecondMode => vec![0.25 * scale, 2.0 * std::f64::consts::PI * 12.0, 0.1],
         Effect::Separation => vec![G / scale.max(1e-6)],
         Effect::BeltSlack => vec![3.0 * scale, 0.25 * INCH],
         _ => vec![],

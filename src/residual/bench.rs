@@ -1,0 +1,122 @@
+//! Monte-Carlo acceptance bench: run the loop on synthetic campaigns over many seeds and aggregate
+//! the acceptance numbers of issue 4 (one documented command regenerates them; `tests/residual_loop.rs`
+//! checks them). Each seed has its own ChaCha RNG stream; seeds run in parallel under rayon and the
+//! aggregation is order-independent, so the numbers are deterministic.
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::effects::Effect;
+use super::loop_::{prepare, run_loop, LoopOptions};
+use super::synth::{generate, SynthConfig, OUT_OF_LIBRARY};
+use crate::units::LB_MASS;
+use crate::Result;
+
+/// Outcome of one seed.
+#[derive(Debug, Clone, Serialize)]
+pub struct SeedOutcome {
+    /// Seed.
+    pub seed: u64,
+    /// Verdict.
+    pub verdict: &'static str,
+    /// Accepted effects.
+    pub accepted: Vec<&'static str>,
+    /// Ambiguous pair.
+    pub ambiguous: Vec<&'static str>,
+    /// Held-out RMS before / after [m].
+    pub heldout_before_m: f64,
+    /// Held-out RMS after [m].
+    pub heldout_after_m: f64,
+}
+
+/// Aggregated numbers of one scenario.
+#[derive(Debug, Clone, Serialize)]
+pub struct Scenario {
+    /// Injected effect (`none`, an effect name or the out-of-library name).
+    pub effect: String,
+    /// Seeds run.
+    pub seeds: usize,
+    /// Seeds where any effect was accepted or reported ambiguous.
+    pub any_accepted: usize,
+    /// Seeds where the true effect was identified (first accepted, or a member of the ambiguous pair
+    /// for the measurement effects).
+    pub identified: usize,
+    /// Identified seeds whose held-out RMS fell by at least 50 %.
+    pub identified_heldout_halved: usize,
+    /// Median relative held-out reduction over identified seeds.
+    pub median_heldout_reduction: f64,
+    /// Seeds with verdict `unexplained` or `ambiguous`.
+    pub unexplained_or_ambiguous: usize,
+    /// Seeds where an accepted effect left the held-out error higher than the baseline's.
+    pub accepted_raising_heldout: usize,
+    /// Seeds with verdict `clean`.
+    pub verdict_clean: usize,
+    /// Per-seed outcomes.
+    pub outcomes: Vec<SeedOutcome>,
+}
+
+/// Run `seeds` campaigns of `base` with the effect `effect` (None: clean).
+pub fn scenario(base: &SynthConfig, effect: Option<&str>, seeds: std::ops::Range<u64>, o: &LoopOptions) -> Result<Scenario> {
+    let outcomes: Vec<SeedOutcome> = seeds
+        .into_par_iter()
+        .map(|seed| {
+            let cfg = SynthConfig { effect: effect.map(String::from), seed, ..base.clone() };
+            let (recs, _) = generate(&cfg)?;
+            let tests = prepare(&recs, o)?;
+            let r = run_loop(tests, cfg.weight_lb * LB_MASS, o)?;
+            Ok(SeedOutcome {
+                seed,
+                verdict: r.verdict,
+                accepted: r.accepted.iter().map(|e| e.name()).collect(),
+                ambiguous: r.ambiguous.iter().map(|e| e.name()).collect(),
+                heldout_before_m: r.heldout.before_m,
+                heldout_after_m: r.heldout.after_m,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let name = effect.unwrap_or("none").to_string();
+    let truth = Effect::from_name(&name);
+    let is_identified = |s: &SeedOutcome| match truth {
+        Some(e) => s.accepted.first() == Some(&e.name()) || (e.is_measurement() && s.accepted.is_empty() && s.ambiguous.contains(&e.name())),
+        None => false,
+    };
+    let mut red: Vec<f64> = outcomes.iter().filter(|s| is_identified(s)).map(|s| 1.0 - s.heldout_after_m / s.heldout_before_m).collect();
+    red.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+    let count = |f: &dyn Fn(&SeedOutcome) -> bool| outcomes.iter().filter(|s| f(s)).count();
+    Ok(Scenario {
+        effect: name,
+        seeds: outcomes.len(),
+        any_accepted: count(&|s| !s.accepted.is_empty() || !s.ambiguous.is_empty()),
+        identified: count(&|s| is_identified(s)),
+        identified_heldout_halved: count(&|s| is_identified(s) && s.heldout_after_m <= 0.5 * s.heldout_before_m),
+        median_heldout_reduction: red.get(red.len() / 2).copied().unwrap_or(f64::NAN),
+        unexplained_or_ambiguous: count(&|s| s.verdict == "unexplained" || s.verdict == "ambiguous"),
+        accepted_raising_heldout: count(&|s| !s.accepted.is_empty() && s.heldout_after_m > s.heldout_before_m),
+        verdict_clean: count(&|s| s.verdict == "clean"),
+        outcomes,
+    })
+}
+
+/// The campaign of the acceptance bench: 4 tests at 2 kHz (0.1 s pre-trigger, 0.3 s record), the
+/// realistic magnitudes of [`super::synth`].
+pub fn bench_config() -> SynthConfig {
+    SynthConfig { n_tests: 4, rate_hz: 2000.0, ..SynthConfig::default() }
+}
+
+/// Loop options of the acceptance bench.
+pub fn bench_options() -> LoopOptions {
+    LoopOptions { grid_points: 150, ..LoopOptions::default() }
+}
+
+/// Every scenario of the acceptance bench: clean (`clean_seeds`), each library effect and the
+/// out-of-library effect (`effect_seeds`).
+pub fn full_bench(clean_seeds: u64, effect_seeds: u64) -> Result<Vec<Scenario>> {
+    let base = bench_config();
+    let o = bench_options();
+    let mut out = vec![scenario(&base, None, 0..clean_seeds, &o)?];
+    for e in Effect::ALL {
+        out.push(scenario(&base, Some(e.name()), 1000..1000 + effect_seeds, &o)?);
+    }
+    out.push(scenario(&base, Some(OUT_OF_LIBRARY), 2000..2000 + effect_seeds, &o)?);
+    Ok(out)
+}
