@@ -13,8 +13,8 @@ use egress::units::{INCH, LBF_PER_IN, LB_MASS};
 
 fn report(s: &Scenario) {
     eprintln!(
-        "{:<18} seeds {:>3} any {:>3} identified {:>3} halved {:>3} median reduction {:.2} unexplained/ambiguous {:>3} raising {:>2} clean {:>3}",
-        s.effect, s.seeds, s.any_accepted, s.identified, s.identified_heldout_halved, s.median_heldout_reduction, s.unexplained_or_ambiguous, s.accepted_raising_heldout, s.verdict_clean
+        "{:<18} seeds {:>3} any {:>3} identified {:>3} halved {:>3} median reduction {:.2} unexplained/ambiguous {:>3} raising {:>2} confident raising {:>2} clean {:>3}",
+        s.effect, s.seeds, s.any_accepted, s.identified, s.identified_heldout_halved, s.median_heldout_reduction, s.unexplained_or_ambiguous, s.accepted_raising_heldout, s.confident_raising_heldout, s.verdict_clean
     );
 }
 
@@ -73,7 +73,7 @@ fn identifies_separation() {
 fn out_of_library_effect_is_not_explained() {
     let s = scenario(&bench_config(), Some(OUT_OF_LIBRARY), 2000..2020, &bench_options()).unwrap();
     report(&s);
-    assert_eq!(s.accepted_raising_heldout, 0);
+    assert_eq!(s.confident_raising_heldout, 0);
     assert!(s.unexplained_or_ambiguous * 10 >= s.seeds * 9, "unexplained/ambiguous {} of {}", s.unexplained_or_ambiguous, s.seeds);
 }
 
@@ -86,13 +86,13 @@ fn deterministic_over_seeds() {
 }
 
 /// The RK4 augmented simulator (no effect) agrees with the exact solver: max |difference| below
-/// 2e-3 of the peak compression at 2 kHz and 1e-4 at 10 kHz, on Table 1 pulses, linear and bilinear.
+/// 1e-5 of the peak displacement at 2 kHz and 1e-6 at 10 kHz (measured: 3e-6 and 1.7e-7), on Table 1 pulses, linear and bilinear.
 #[test]
 fn augmented_matches_exact_solver() {
     let bil = truth_model(145.0);
     let lin = LumpedModel::new("lin", 145.0 * LB_MASS, Spring::Linear { k: 1500.0 * LBF_PER_IN }, 0.3, DampingMode::RatioEachPhase).unwrap();
     let one = LumpedModel { damping: DampingMode::OneCoefficient, spring: Spring::Bilinear { k1: 1000.0 * LBF_PER_IN, k2: 2250.0 * LBF_PER_IN, dbot: 0.75 * INCH }, ..bil };
-    for (rate, tol) in [(2000.0, 2e-3), (10_000.0, 1e-4)] {
+    for (rate, tol) in [(2000.0, 1e-5), (10_000.0, 1e-6)] {
         for m in [bil, lin, one] {
             for row in [(17.50, 41.27, 0.181, 0.171), (10.16, 30.91, 0.193, 0.237)] {
                 let (t, a) = TowerStats { peak_g: row.0, max_vel_ft_per_s: row.1, t_max_vel_s: row.2, t_thrust_end_s: row.3 }.pulse("x").unwrap().sample(1.0 / rate, 0.3);

@@ -17,7 +17,7 @@
 //! checked in `tests/residual_loop.rs` (the bilinear kink is not located, so the error is O(h^2) per
 //! crossing rather than round-off).
 
-use super::effects::{COULOMB_VEPS, STIFFENING_DREF_M};
+use super::effects::{Effect, COULOMB_VEPS, STIFFENING_DREF_M};
 use crate::lumped::solver::{simulate_into as simulate_exact, Phases};
 use crate::lumped::{DampingMode, LumpedModel, Spring};
 
@@ -40,6 +40,24 @@ pub struct PhysParams {
     pub separation: Option<f64>,
     /// Belt `(kb, slack s0 [m])`.
     pub belt: Option<(f64, f64)>,
+}
+
+impl PhysParams {
+    /// Set the parameters of physical effect `e` from `q` (order of [`Effect::param_names`]);
+    /// measurement effects are ignored (they do not enter the dynamics).
+    pub fn set(&mut self, e: Effect, q: &[f64]) {
+        match e {
+            Effect::Stiffening => self.stiffening = Some(q[0]),
+            Effect::Hysteresis => self.hysteresis = Some(q[0]),
+            Effect::QuadraticDamping => self.quadratic = Some(q[0]),
+            Effect::CoulombFriction => self.coulomb = Some(q[0]),
+            Effect::Viscoelastic => self.viscoelastic = Some((q[0], q[1])),
+            Effect::SecondMode => self.second_mode = Some((q[0], q[1], q[2])),
+            Effect::Separation => self.separation = Some(q[0]),
+            Effect::BeltSlack => self.belt = Some((q[0], q[1])),
+            Effect::AccelBias | Effect::BiasDrift | Effect::TimeOffset | Effect::GainError => {}
+        }
+    }
 }
 
 /// The augmented model: declared lumped model + physical effects.
@@ -95,8 +113,10 @@ impl AugmentedModel {
         }
     }
 
-    /// Largest natural frequency of any part of the model [rad/s] (sets the sub-step count).
-    pub fn w_max(&self) -> f64 {
+    /// Sub-steps per sample interval `h`: `h_sub * w <= 0.1` for every natural frequency `w` of the
+    /// model (accuracy of the oscillation) and `h_sub * r <= 0.5` for the first-order rates `r`
+    /// (Coulomb slope `mu / v_eps`, Maxwell `1 / tau_r`: stability and accuracy of the fast decay).
+    pub fn substeps(&self, h: f64) -> usize {
         let c = self.coef();
         let mut w2 = c.w22.max(c.w21);
         let p = &self.phys;
@@ -104,12 +124,11 @@ impl AugmentedModel {
             // tangent stiffness at 60 mm of compression (beyond any seat cushion's travel)
             w2 *= 1.0 + 3.0 * b.abs() * (0.06 / STIFFENING_DREF_M).powi(2);
         }
-        if let Some(h) = p.hysteresis {
-            w2 += c.w21 * h;
+        if let Some(hy) = p.hysteresis {
+            w2 += c.w21 * hy;
         }
-        if let Some((k, tau)) = p.viscoelastic {
+        if let Some((k, _)) = p.viscoelastic {
             w2 += c.w21 * k;
-            w2 = w2.max(1.0 / (tau * tau));
         }
         if let Some((kb, _)) = p.belt {
             w2 = w2.max(c.w21 * kb);
@@ -118,11 +137,14 @@ impl AugmentedModel {
         if let Some((mu, w2m, _)) = p.second_mode {
             w = w.max(w2m * (1.0 + mu).sqrt());
         }
-        if p.coulomb.is_some() {
-            // tanh(v/v_eps) acts as a viscous term of slope mu/v_eps
-            w = w.max(p.coulomb.unwrap_or(0.0) / COULOMB_VEPS);
+        let mut rate = c.c1.max(c.c2);
+        if let Some(mu) = p.coulomb {
+            rate = rate.max(mu / COULOMB_VEPS);
         }
-        w
+        if let Some((_, tau)) = p.viscoelastic {
+            rate = rate.max(1.0 / tau);
+        }
+        ((h * w / 0.1).max(h * rate / 0.5).ceil() as usize).max(1)
     }
 
     /// Cushion force per unit mass (spring, damping, stiffening, hysteresis, Maxwell arm, quadratic
@@ -209,7 +231,6 @@ impl AugmentedModel {
             return;
         }
         let c = self.coef();
-        let wmax = self.w_max();
         let mut s = [0.0f64; 5];
         let mut xmax = 0.0f64;
         let ratio = self.phys.second_mode.map_or(0.0, |(mu, _, _)| mu / (1.0 + mu));
@@ -225,7 +246,7 @@ impl AugmentedModel {
             let h = t[i + 1] - t[i];
             if h != last_h {
                 last_h = h;
-                nsub = ((h * wmax / 0.1).ceil() as usize).max(1);
+                nsub = self.substeps(h);
             }
             let hs = h / nsub as f64;
             let slope = (a[i + 1] - a[i]) / h;

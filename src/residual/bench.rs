@@ -49,6 +49,8 @@ pub struct Scenario {
     pub unexplained_or_ambiguous: usize,
     /// Seeds where an accepted effect left the held-out error higher than the baseline's.
     pub accepted_raising_heldout: usize,
+    /// Seeds ending `explained` (a confident acceptance) with a held-out error above the baseline's.
+    pub confident_raising_heldout: usize,
     /// Seeds with verdict `clean`.
     pub verdict_clean: usize,
     /// Per-seed outcomes.
@@ -92,6 +94,7 @@ pub fn scenario(base: &SynthConfig, effect: Option<&str>, seeds: std::ops::Range
         median_heldout_reduction: red.get(red.len() / 2).copied().unwrap_or(f64::NAN),
         unexplained_or_ambiguous: count(&|s| s.verdict == "unexplained" || s.verdict == "ambiguous"),
         accepted_raising_heldout: count(&|s| !s.accepted.is_empty() && s.heldout_after_m > s.heldout_before_m),
+        confident_raising_heldout: count(&|s| s.verdict == "explained" && s.heldout_after_m > s.heldout_before_m),
         verdict_clean: count(&|s| s.verdict == "clean"),
         outcomes,
     })

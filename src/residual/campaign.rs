@@ -206,18 +206,7 @@ impl Spec {
         let mut phys = PhysParams::default();
         let mut off = self.n_base();
         for e in self.physical() {
-            let q = &p[off..];
-            match e {
-                Effect::Stiffening => phys.stiffening = Some(q[0]),
-                Effect::Hysteresis => phys.hysteresis = Some(q[0]),
-                Effect::QuadraticDamping => phys.quadratic = Some(q[0]),
-                Effect::CoulombFriction => phys.coulomb = Some(q[0]),
-                Effect::Viscoelastic => phys.viscoelastic = Some((q[0], q[1])),
-                Effect::SecondMode => phys.second_mode = Some((q[0], q[1], q[2])),
-                Effect::Separation => phys.separation = Some(q[0]),
-                Effect::BeltSlack => phys.belt = Some((q[0], q[1])),
-                _ => {}
-            }
+            phys.set(e, &p[off..]);
             off += e.param_names().len();
         }
         AugmentedModel { base, phys }
@@ -356,7 +345,7 @@ pub struct SpecFit {
 }
 
 /// Fit `spec` on `uses` from the best of `starts`, bounded LM. With several starts each gets a short
-/// LM run (15 iterations: parameters that exist only under the alternative make the surface
+/// LM run (8 iterations: parameters that exist only under the alternative make the surface
 /// multi-modal) and the best is refined; `restarts` extra LM runs follow while the whitened RSS still
 /// improves by more than 1e-6 relative.
 pub fn fit_spec_with(uses: &[Use], spec: &Spec, starts: &[Vec<f64>], dmax: f64, w1: f64, iters: usize, restarts: usize) -> SpecFit {
@@ -367,7 +356,7 @@ pub fn fit_spec_with(uses: &[Use], spec: &Spec, starts: &[Vec<f64>], dmax: f64, 
     for s in starts {
         let s: Vec<f64> = s.iter().enumerate().map(|(j, v)| v.clamp(lo[j], hi[j])).collect();
         let r = if starts.len() > 1 {
-            minimize(&prob, &s, &lo, &hi, &sc, &opts(15))
+            minimize(&prob, &s, &lo, &hi, &sc, &opts(8))
         } else {
             minimize(&prob, &s, &lo, &hi, &sc, &opts(iters))
         };
@@ -468,7 +457,7 @@ pub fn heldout(tests: &[Prepared], spec: &Spec, fit_p: &[f64], dmax: f64, w1: f6
             .into_par_iter()
             .map(|i| {
                 let uses: Vec<Use> = tests.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, t)| Use { test: t, rows: t.grid.len() }).collect();
-                let f = fit_spec_with(&uses, spec, &[fit_p.to_vec()], dmax, w1, 30, 0);
+                let f = fit_spec_with(&uses, spec, &[fit_p.to_vec()], dmax, w1, 20, 0);
                 eval(&tests[i], &f.p, false)
             })
             .collect()

@@ -5,14 +5,16 @@
 //!   statistic `sum Q ~ chi2(sum L)`.
 //! * Independence per test: `rho_eu(k)`, `k = -25..25`, between the whitened residual and the
 //!   first difference of the input on the grid (a crude prewhitening); its variance under
-//!   independence is `sum_j rho_e(j) rho_u(j) / N` (Bartlett, lags `|j| <= 25`), and
-//!   `S = sum_k rho_eu(k)^2 / var ~ chi2(51)` approximately (lags treated as independent).
+//!   independence is `sum_j rho_e(j) rho_u(j) / N` (Bartlett, lags `|j| <= 20`); the test's p-value is
+//!   the Bonferroni minimum over the 51 lags of the two-sided normal p-values (the lags of a smooth
+//!   input are strongly correlated, so a chi2 sum of their squares would be anti-conservative), and the
+//!   campaign's is the Bonferroni minimum over tests.
 //!
 //! MathWorks' advice for output-error models is to rely on independence more than whiteness; the
 //! loop uses both at `alpha = 0.01` to call a residual "structured".
 
 use serde::Serialize;
-use statrs::distribution::{ChiSquared, ContinuousCDF};
+use statrs::distribution::{ChiSquared, ContinuousCDF, Normal};
 
 /// Result of the diagnostics.
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -68,7 +70,8 @@ fn ccf(e: &[f64], u: &[f64], k: isize) -> f64 {
 
 /// Diagnose per-test whitened residuals `e[i]` against per-test grid inputs `u[i]`.
 pub fn diagnose(e: &[Vec<f64>], u: &[Vec<f64>]) -> Diagnostics {
-    let (mut q, mut dfq, mut s, mut dfs, mut rss, mut n) = (0.0, 0.0, 0.0, 0.0, 0.0, 0usize);
+    let (mut q, mut dfq, mut rss, mut n) = (0.0, 0.0, 0.0, 0usize);
+    let (mut p_ind, mut n_ind) = (1.0f64, 0usize);
     for (ei, ui) in e.iter().zip(u) {
         let len = ei.len();
         rss += ei.iter().map(|v| v * v).sum::<f64>();
@@ -85,14 +88,14 @@ pub fn diagnose(e: &[Vec<f64>], u: &[Vec<f64>]) -> Diagnostics {
         let lag = 25.min(len / 5);
         let ru = acf(&du, lag);
         let var = (ru[0] * r.first().copied().unwrap_or(1.0) + 2.0 * (1..=lag.min(l)).map(|j| r[j] * ru[j]).sum::<f64>()).max(0.2) / nn;
-        for k in -(lag as isize)..=(lag as isize) {
-            s += ccf(ei, &du, k).powi(2) / var;
-        }
-        dfs += (2 * lag + 1) as f64;
+        let zmax = (-(lag as isize)..=(lag as isize)).map(|k| ccf(ei, &du, k).abs() / var.sqrt()).fold(0.0, f64::max);
+        let p_two = 2.0 * Normal::new(0.0, 1.0).map(|d| d.sf(zmax)).unwrap_or(0.0);
+        p_ind = p_ind.min((p_two * (2 * lag + 1) as f64).min(1.0));
+        n_ind += 1;
     }
     Diagnostics {
         ljung_box_p: if dfq > 0.0 { chi2_sf(q, dfq) } else { 1.0 },
-        independence_p: if dfs > 0.0 { chi2_sf(s, dfs) } else { 1.0 },
+        independence_p: (p_ind * n_ind.max(1) as f64).min(1.0),
         whitened_rss_per_n: rss / n.max(1) as f64,
     }
 }

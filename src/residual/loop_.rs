@@ -319,7 +319,7 @@ pub fn run_loop(mut tests: Vec<Prepared>, mass_kg: f64, o: &LoopOptions) -> Resu
                         v
                     })
                     .collect();
-                let f = fit_spec_with(&uses, &spec, &starts, dmax, w1, 60, 2);
+                let f = fit_spec_with(&uses, &spec, &starts, dmax, w1, 40, 1);
                 let df = if e.is_measurement() { tests.len() } else { e.param_names().len() };
                 let s = significance(current.rss_w, f.rss_w, current.n, df, k, &o.gates);
                 let wald = if e.is_measurement() || e == Effect::Separation || !(s.p_value < s.p_threshold) {

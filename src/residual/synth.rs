@@ -27,23 +27,9 @@ use super::augmented::{AugmentedModel, PhysParams};
 use super::effects::Effect;
 use crate::lumped::exact::Oscillator;
 use crate::lumped::{DampingMode, LumpedModel, Spring};
-use crate::paper::pulse::TowerStats;
 use crate::testdata::TestRecord;
 use crate::units::{G, INCH, LBF_PER_IN, LB_MASS};
 use crate::{Error, Result};
-
-/// Table 1 rows `(peak g, max vel ft/s, t max vel s, thrust end s)` with legible OCR.
-pub const TABLE1: [(f64, f64, f64, f64); 9] = [
-    (17.50, 41.27, 0.181, 0.171),
-    (15.80, 39.58, 0.186, 0.184),
-    (16.00, 39.30, 0.177, 0.173),
-    (14.40, 48.00, 0.190, 0.187),
-    (16.40, 50.00, 0.220, 0.185),
-    (10.16, 30.91, 0.193, 0.237),
-    (13.20, 36.34, 0.149, 0.182),
-    (15.50, 45.50, 0.170, 0.169),
-    (19.40, 37.72, 0.154, 0.172),
-];
 
 /// Name of the out-of-library effect of the bench.
 pub const OUT_OF_LIBRARY: &str = "pan_resonance";
@@ -120,17 +106,7 @@ fn physical_params(e: Effect, scale: f64, w1: f64) -> (PhysParams, Vec<f64>) {
         Effect::BeltSlack => vec![3.0 * scale, 0.25 * INCH],
         _ => vec![],
     };
-    match e {
-        Effect::Stiffening => p.stiffening = Some(v[0]),
-        Effect::Hysteresis => p.hysteresis = Some(v[0]),
-        Effect::QuadraticDamping => p.quadratic = Some(v[0]),
-        Effect::CoulombFriction => p.coulomb = Some(v[0]),
-        Effect::Viscoelastic => p.viscoelastic = Some((v[0], v[1])),
-        Effect::SecondMode => p.second_mode = Some((v[0], v[1], v[2])),
-        Effect::Separation => p.separation = Some(v[0]),
-        Effect::BeltSlack => p.belt = Some((v[0], v[1])),
-        _ => {}
-    }
+    p.set(e, &v);
     let _ = w1;
     (p, v)
 }
@@ -170,9 +146,9 @@ pub fn generate(cfg: &SynthConfig) -> Result<(Vec<TestRecord>, Truth)> {
     let n_pre = (cfg.t_pre_s / dt).round() as usize;
     let mut records = Vec::new();
     let mut per_test = Vec::new();
+    let table1 = crate::paper::data::table1()?;
     for i in 0..cfg.n_tests {
-        let (p, v, tv, te) = TABLE1[i % TABLE1.len()];
-        let (t, a) = TowerStats { peak_g: p, max_vel_ft_per_s: v, t_max_vel_s: tv, t_thrust_end_s: te }.pulse("synth")?.sample(dt, cfg.t_end_s);
+        let (t, a) = table1[i % table1.len()].stats.pulse("synth")?.sample(dt, cfg.t_end_s);
         let (drive, pan) = if effect == Some(None) {
             let osc = Oscillator { c: 2.0 * 0.1 * 2.0 * std::f64::consts::PI * 30.0, w2: (2.0 * std::f64::consts::PI * 30.0f64).powi(2) };
             let tr = osc.transition(dt);
