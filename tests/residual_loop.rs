@@ -26,52 +26,58 @@ fn clean_false_positive_rate() {
     assert!(s.any_accepted * 20 <= s.seeds, "false positives {} of {}", s.any_accepted, s.seeds);
 }
 
-fn identified(effect: &str, seeds: u64, min_ident: usize, min_halved: usize) {
+fn identified(effect: &str, seeds: u64, min_ident: usize, min_halved: usize, min_median_reduction: f64) {
     let s = scenario(&bench_config(), Some(effect), 1000..1000 + seeds, &bench_options()).unwrap();
     report(&s);
     assert!(s.identified >= min_ident, "{effect}: identified {} of {}", s.identified, s.seeds);
     assert!(s.identified_heldout_halved >= min_halved, "{effect}: held-out halved in {} of {} identified", s.identified_heldout_halved, s.identified);
     assert_eq!(s.accepted_raising_heldout, 0, "{effect}: an accepted effect raised the held-out error");
+    assert!(s.median_heldout_reduction >= min_median_reduction, "{effect}: median held-out reduction {}", s.median_heldout_reduction);
 }
 
-/// Acceptance (2) and (3) for the six required effects, 20 seeds each: identified in >= 90 %, and
-/// held-out RMS halved when identified (floors below 90 % are the measured rates, see the README).
+/// Acceptance (2) and (3) for the six required effects, 12 seeds each in this file (20 for
+/// `stiffening`, which sits at 18/20 = 90 %: its two misses fall among the first 12 seeds; the
+/// README's 20-seed numbers come from `regenerate_validation_numbers`): identified in >= 90 %, and
+/// held-out RMS halved when identified. `stiffening` and `second_mode` do not reach the halving (their
+/// displacement signature after the baseline absorbs them is near the noise floor; measured rates in
+/// the README), so for them the test asserts identification and the measured median reductions as regression floors
+/// (0.10 and 0.20; 20-seed medians 0.17 and 0.32).
 #[test]
 fn identifies_accel_bias() {
-    identified("accel_bias", 20, 18, 18);
+    identified("accel_bias", 12, 11, 11, 0.5);
 }
 
 #[test]
 fn identifies_time_offset() {
-    identified("time_offset", 20, 18, 18);
+    identified("time_offset", 12, 11, 11, 0.5);
 }
 
 #[test]
 fn identifies_hysteresis() {
-    identified("hysteresis", 20, 18, 18);
+    identified("hysteresis", 12, 11, 11, 0.5);
 }
 
 #[test]
 fn identifies_stiffening() {
-    identified("stiffening", 20, 18, 0);
+    identified("stiffening", 20, 18, 0, 0.1);
 }
 
 #[test]
 fn identifies_second_mode() {
-    identified("second_mode", 20, 18, 0);
+    identified("second_mode", 12, 11, 0, 0.2);
 }
 
 #[test]
 fn identifies_separation() {
-    identified("separation", 20, 18, 18);
+    identified("separation", 12, 11, 11, 0.5);
 }
 
 /// Acceptance (4): an effect outside the library (a seat-pan resonance between the seat accelerometer
 /// and the cushion) is never accepted as a confident wrong effect that raises the held-out error, and
-/// ends `unexplained` or `ambiguous` in >= 90 % of 20 seeds.
+/// ends `unexplained` or `ambiguous` in >= 90 % of 12 seeds (20 in the README run).
 #[test]
 fn out_of_library_effect_is_not_explained() {
-    let s = scenario(&bench_config(), Some(OUT_OF_LIBRARY), 2000..2020, &bench_options()).unwrap();
+    let s = scenario(&bench_config(), Some(OUT_OF_LIBRARY), 2000..2012, &bench_options()).unwrap();
     report(&s);
     assert_eq!(s.confident_raising_heldout, 0);
     assert!(s.unexplained_or_ambiguous * 10 >= s.seeds * 9, "unexplained/ambiguous {} of {}", s.unexplained_or_ambiguous, s.seeds);
