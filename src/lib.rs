@@ -15,6 +15,7 @@ pub mod output;
 pub mod paper;
 pub mod plot;
 pub mod reduce;
+pub mod residual;
 pub mod ron_io;
 pub mod scenario;
 pub mod testdata;

@@ -1,7 +1,7 @@
 //! `egress` command line: a thin clap dispatcher over the library's commands.
 
 use clap::{Parser, Subcommand};
-use egress::commands::{dri_cmd, fit_cmd, lumped_cmd, paper_cmd, reduce_cmd, simulate_cmd, validate_cmd};
+use egress::commands::{dri_cmd, fit_cmd, loop_cmd, lumped_cmd, paper_cmd, reduce_cmd, simulate_cmd, synth_cmd, validate_cmd};
 
 /// egress: what an ejection seat does to the person in it.
 #[derive(Parser, Debug)]
@@ -27,6 +27,10 @@ enum Command {
     Fit(fit_cmd::FitArgs),
     /// Dynamic Response Index of a seat pulse.
     Dri(dri_cmd::DriArgs),
+    /// Close the loop: fit, diagnose the residual, test candidate effects, report before and after.
+    Loop(loop_cmd::LoopArgs),
+    /// Write synthetic test campaigns with a known model plus one effect (truth in a side file).
+    Synth(synth_cmd::SynthArgs),
 }
 
 fn main() {
@@ -49,6 +53,8 @@ fn main() {
         Command::Reduce(a) => reduce_cmd::run(a),
         Command::Fit(a) => fit_cmd::run(a),
         Command::Dri(a) => dri_cmd::run(a),
+        Command::Loop(a) => loop_cmd::run(a),
+        Command::Synth(a) => synth_cmd::run(a),
     };
     if let Err(e) = result {
         let msg = e.to_string().replace('\n', " ");

@@ -3,9 +3,11 @@
 
 pub mod dri_cmd;
 pub mod fit_cmd;
+pub mod loop_cmd;
 pub mod lumped_cmd;
 pub mod paper_cmd;
 pub mod pulse_input;
 pub mod reduce_cmd;
 pub mod simulate_cmd;
+pub mod synth_cmd;
 pub mod validate_cmd;
