@@ -1,7 +1,7 @@
 //! Issue 3, item 7: 0.5 s of the default ACES II run (GEBOD 50th male, impulse joints, dt = 1e-4 s, the
 //! step that meets the convergence criterion) from the settled state, one core. Target < 0.1 s; the
-//! peer figure (MuJoCo 4.0.1, comparable 16-body seated occupant, 1e-4 s): 0.135 s. The settle (done once
-//! per scenario, reused by every run) is benchmarked separately. Results: `validation/multibody/README.md`.
+//! peer (MuJoCo 4.0.1) runs side by side in `bench/peer/run.sh`. The settle (done once per scenario,
+//! reused by every run) is benchmarked separately. Results: `validation/benchmarks.md`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use egress::multibody::run;
