@@ -61,7 +61,7 @@ pub struct Summary {
     pub peak_cg_compression_m: f64,
     /// Its time [s].
     pub time_of_peak_s: f64,
-    /// DRI of the pulse along the rail.
+    /// DRI of the pulse along the rail, over the simulated window (0 to `duration_s`).
     pub dri: f64,
     /// Peak lumbar compression [N].
     pub peak_lumbar_compression_n: f64,
