@@ -46,3 +46,21 @@ fn paper_curves_fit_back_to_table2() {
     let out = egress(&["lumped", params.to_str().unwrap(), "--tower", "15.5,45.5,0.170,0.169"]);
     assert!(out.contains("peak compression"));
 }
+
+#[test]
+fn simulate_writes_the_contract_that_fit_reads() {
+    let dir = std::env::temp_dir().join(format!("egress-sim-roundtrip-{}", std::process::id()));
+    let d = dir.to_str().unwrap();
+    egress(&["simulate", "--duration", "0.2", "--out", d]);
+    for f in ["history.csv", "cg.csv", "summary.json", "cg.png", "loads.png"] {
+        assert!(dir.join(f).metadata().unwrap().len() > 0, "{f} written");
+    }
+    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s["segments"], 16);
+    assert_eq!(s["joints"], 15);
+    assert!(s["settle"]["cg_speed_m_s"].as_f64().unwrap() < 1e-3);
+    let json = egress(&["fit", dir.join("cg.csv").to_str().unwrap(), "--model", "linear", "--mass-kg", "78.72", "--json"]);
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(v["model"], "linear");
+    assert!(v["params"]["k_N_per_m"].as_f64().unwrap() > 0.0);
+}
