@@ -13,8 +13,8 @@ use egress::units::{INCH, LBF_PER_IN, LB_MASS};
 
 fn report(s: &Scenario) {
     eprintln!(
-        "{:<18} seeds {:>3} any {:>3} identified {:>3} halved {:>3} median reduction {:.2} unexplained/ambiguous {:>3} raising {:>2} confident raising {:>2} clean {:>3}",
-        s.effect, s.seeds, s.any_accepted, s.identified, s.identified_heldout_halved, s.median_heldout_reduction, s.unexplained_or_ambiguous, s.accepted_raising_heldout, s.confident_raising_heldout, s.verdict_clean
+        "{:<18} seeds {:>3} any {:>3} identified {:>3} halved {:>3} median reduction {:.2} unexplained/ambiguous {:>3} raising {:>2} confident raising {:>2} clean {:>3} truth: halved {:>3} median reduction {:.2}",
+        s.effect, s.seeds, s.any_accepted, s.identified, s.identified_heldout_halved, s.median_heldout_reduction, s.unexplained_or_ambiguous, s.accepted_raising_heldout, s.confident_raising_heldout, s.verdict_clean, s.identified_truth_halved, s.median_truth_reduction
     );
 }
 
@@ -24,6 +24,10 @@ fn clean_false_positive_rate() {
     let s = scenario(&bench_config(), None, 0..40, &bench_options()).unwrap();
     report(&s);
     assert!(s.any_accepted * 20 <= s.seeds, "false positives {} of {}", s.any_accepted, s.seeds);
+    // diagnostics calibration: with the trajectory seat kernel 36 of 40 clean campaigns end `clean`
+    // (32 with the first-phase kernel); the nominal rate (~39) is not reached, so this is a
+    // regression floor, not the target
+    assert!(s.verdict_clean >= 36, "clean verdicts {} of {}", s.verdict_clean, s.seeds);
 }
 
 fn identified(effect: &str, seeds: u64, min_ident: usize, min_halved: usize, min_median_reduction: f64) {
@@ -194,5 +198,34 @@ fn benchmark_nine_tests_10khz_one_core() {
         let dt = t0.elapsed().as_secs_f64();
         eprintln!("9 tests, 10 kHz, effect {:?}: {:.2} s, verdict {}, accepted {:?}", effect, dt, r.verdict, r.accepted);
         assert!(dt < 10.0, "{dt} s");
+    }
+}
+
+/// Calibration of the diagnostics on clean campaigns, both seat kernels (measurement; prints):
+/// `cargo test --release --test residual_loop -- --ignored calibration --nocapture`.
+#[test]
+#[ignore]
+fn calibration_of_diagnostics() {
+    use egress::residual::SeatKernel;
+    let n: u64 = std::env::var("EGRESS_CAL_SEEDS").ok().and_then(|v| v.parse().ok()).unwrap_or(40);
+    let rate: f64 = std::env::var("EGRESS_CAL_RATE").ok().and_then(|v| v.parse().ok()).unwrap_or(2000.0);
+    let variants: Vec<(SeatKernel, bool)> = match std::env::var("EGRESS_CAL_VARIANTS").as_deref() {
+        Ok("new") => vec![(SeatKernel::Trajectory, true)],
+        _ => vec![(SeatKernel::FirstPhase, false), (SeatKernel::Trajectory, false), (SeatKernel::FirstPhase, true), (SeatKernel::Trajectory, true)],
+    };
+    for (kernel, discrete) in variants {
+        let o = LoopOptions { seat_kernel: kernel, discrete_kernels: discrete, ..bench_options() };
+        let cfg = SynthConfig { rate_hz: rate, ..bench_config() };
+        let s = scenario(&cfg, None, 0..n, &o).unwrap();
+        report(&s);
+        let lb = s.outcomes.iter().filter(|x| x.baseline_diag[0] < 0.01).count();
+        let ind = s.outcomes.iter().filter(|x| x.baseline_diag[1] < 0.01).count();
+        let mut w: Vec<f64> = s.outcomes.iter().map(|x| x.baseline_diag[2]).collect();
+        w.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        let mean = w.iter().sum::<f64>() / w.len() as f64;
+        eprintln!("{kernel:?} discrete {discrete} rate {rate}: LB fails {lb}/{n}, independence fails {ind}/{n}, whitened RSS/n mean {mean:.3} median {:.3}", w[w.len() / 2]);
+        for x in &s.outcomes {
+            eprintln!("  seed {} {} LB p {:.3e} ind p {:.3e} rss/n {:.3}", x.seed, x.verdict, x.baseline_diag[0], x.baseline_diag[1], x.baseline_diag[2]);
+        }
     }
 }

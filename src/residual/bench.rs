@@ -6,6 +6,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
+use super::augmented::AugmentedModel;
 use super::effects::Effect;
 use super::loop_::{prepare, run_loop, LoopOptions};
 use super::synth::{generate, SynthConfig, OUT_OF_LIBRARY};
@@ -27,6 +28,22 @@ pub struct SeedOutcome {
     pub heldout_before_m: f64,
     /// Held-out RMS after [m].
     pub heldout_after_m: f64,
+    /// Held-out model error against the noise-free truth curve, before / after [m]: RMS over the
+    /// held-out tests of (model that predicted the test, driven by the noise-free seat pulse) minus
+    /// (noise-free relative displacement).
+    pub truth_heldout_m: [f64; 2],
+    /// Baseline diagnostics (Ljung-Box p, independence p, whitened RSS per residual).
+    pub baseline_diag: [f64; 3],
+}
+
+fn truth_rms(models: &[AugmentedModel], curves: &[(Vec<f64>, Vec<f64>, Vec<f64>)]) -> f64 {
+    let (mut ss, mut n) = (0.0, 0usize);
+    for (m, (t, a, d)) in models.iter().zip(curves) {
+        let sim = m.simulate(t, a).cg_disp_m;
+        ss += sim.iter().zip(d).map(|(x, y)| (x - y).powi(2)).sum::<f64>();
+        n += d.len();
+    }
+    (ss / n.max(1) as f64).sqrt()
 }
 
 /// Aggregated numbers of one scenario.
@@ -53,6 +70,10 @@ pub struct Scenario {
     pub confident_raising_heldout: usize,
     /// Seeds with verdict `clean`.
     pub verdict_clean: usize,
+    /// Identified seeds whose held-out error against the noise-free truth fell by at least 50 %.
+    pub identified_truth_halved: usize,
+    /// Median relative reduction of the held-out error against the truth over identified seeds.
+    pub median_truth_reduction: f64,
     /// Per-seed outcomes.
     pub outcomes: Vec<SeedOutcome>,
 }
@@ -63,7 +84,7 @@ pub fn scenario(base: &SynthConfig, effect: Option<&str>, seeds: std::ops::Range
         .into_par_iter()
         .map(|seed| {
             let cfg = SynthConfig { effect: effect.map(String::from), seed, ..base.clone() };
-            let (recs, _) = generate(&cfg)?;
+            let (recs, truth) = generate(&cfg)?;
             let tests = prepare(&recs, o)?;
             let r = run_loop(tests, cfg.weight_lb * LB_MASS, o)?;
             Ok(SeedOutcome {
@@ -73,6 +94,8 @@ pub fn scenario(base: &SynthConfig, effect: Option<&str>, seeds: std::ops::Range
                 ambiguous: r.ambiguous.iter().map(|e| e.name()).collect(),
                 heldout_before_m: r.heldout.before_m,
                 heldout_after_m: r.heldout.after_m,
+                truth_heldout_m: [truth_rms(&r.heldout_models[0], &truth.curves), truth_rms(&r.heldout_models[1], &truth.curves)],
+                baseline_diag: [r.baseline.diagnostics.ljung_box_p, r.baseline.diagnostics.independence_p, r.baseline.diagnostics.whitened_rss_per_n],
             })
         })
         .collect::<Result<Vec<_>>>()?;
@@ -84,6 +107,8 @@ pub fn scenario(base: &SynthConfig, effect: Option<&str>, seeds: std::ops::Range
     };
     let mut red: Vec<f64> = outcomes.iter().filter(|s| is_identified(s)).map(|s| 1.0 - s.heldout_after_m / s.heldout_before_m).collect();
     red.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+    let mut tred: Vec<f64> = outcomes.iter().filter(|s| is_identified(s)).map(|s| 1.0 - s.truth_heldout_m[1] / s.truth_heldout_m[0]).collect();
+    tred.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
     let count = |f: &dyn Fn(&SeedOutcome) -> bool| outcomes.iter().filter(|s| f(s)).count();
     Ok(Scenario {
         effect: name,
@@ -96,6 +121,8 @@ pub fn scenario(base: &SynthConfig, effect: Option<&str>, seeds: std::ops::Range
         accepted_raising_heldout: count(&|s| !s.accepted.is_empty() && s.heldout_after_m > s.heldout_before_m),
         confident_raising_heldout: count(&|s| s.verdict == "explained" && s.heldout_after_m > s.heldout_before_m),
         verdict_clean: count(&|s| s.verdict == "clean"),
+        identified_truth_halved: count(&|s| is_identified(s) && s.truth_heldout_m[1] <= 0.5 * s.truth_heldout_m[0]),
+        median_truth_reduction: tred.get(tred.len() / 2).copied().unwrap_or(f64::NAN),
         outcomes,
     })
 }

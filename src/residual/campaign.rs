@@ -7,12 +7,21 @@ use rayon::prelude::*;
 
 use super::augmented::{AugmentedModel, PhysParams};
 use super::effects::Effect;
-use super::noise::{NoiseParams, Whitener};
+use super::noise::{NoiseParams, SeatResponse, Whitener};
 use crate::fit::lm::{jacobian, minimize, LmOptions, Problem};
 use crate::fit::ModelKind;
-use crate::lumped::exact::Oscillator;
+use crate::lumped::solver::Phases;
 use crate::lumped::{DampingMode, LumpedModel, Spring};
 use crate::{Error, Result};
+
+/// Seat-noise kernel of the noise model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum SeatKernel {
+    /// Baseline oscillator, first (pre-bottoming) phase only (the original model).
+    FirstPhase,
+    /// Declared model linearised along its trajectory (bilinear phases, damping step at `Dbot`).
+    Trajectory,
+}
 
 /// One test prepared for the loop (samples from t = 0 on).
 #[derive(Debug, Clone)]
@@ -87,10 +96,23 @@ impl Prepared {
         Ok(Prepared { name: name.into(), t, a, d, grid, noise, w: None, phi, m_early })
     }
 
-    /// Build the whitener with the baseline oscillator.
-    pub fn set_whitener(&mut self, osc: Oscillator) -> Result<()> {
+    /// Build the whitener. `kernel` picks the seat-noise response: the first phase of `model`
+    /// (time-invariant), or `model` linearised along its response to this test's seat channel.
+    /// `discrete`: kernels with the exact weights of the per-sample double trapezoid integration (else
+    /// midpoint quadrature of the continuous kernels at half the grid spacing).
+    pub fn set_whitener(&mut self, model: &AugmentedModel, kernel: SeatKernel, discrete: bool) -> Result<()> {
         let tg: Vec<f64> = self.grid.iter().map(|&i| self.t[i]).collect();
-        self.w = Some(Whitener::build(&self.noise, &tg, osc)?);
+        let seat = match kernel {
+            SeatKernel::FirstPhase => {
+                let ph = Phases::of(&model.base);
+                SeatResponse::FirstPhase(ph.p1)
+            }
+            SeatKernel::Trajectory => {
+                let x = model.simulate(&self.t, &self.a).cg_disp_m.iter().map(|d| -d).collect();
+                SeatResponse::Trajectory { model: model.base, t: self.t.clone(), x }
+            }
+        };
+        self.w = Some(Whitener::build(&self.noise, &tg, &seat, discrete)?);
         Ok(())
     }
 
@@ -415,12 +437,15 @@ pub fn plain_residual(test: &Prepared, spec: &Spec, p: &[f64], coefs: &[(f64, f6
 }
 
 /// Held-out plain errors of a spec.
-#[derive(Debug, Clone, Copy, serde::Serialize)]
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct HeldOut {
     /// Pooled RMS [m].
     pub rms_m: f64,
     /// Largest |error| [m].
     pub peak_m: f64,
+    /// The model that predicted each held-out test (fitted without it, or on the early part).
+    #[serde(skip)]
+    pub models: Vec<AugmentedModel>,
 }
 
 /// Held-out error of `spec` (fitted at `fit_p` on every test): leave one test out (campaigns), with the
@@ -428,7 +453,7 @@ pub struct HeldOut {
 /// single test.
 pub fn heldout(tests: &[Prepared], spec: &Spec, fit_p: &[f64], dmax: f64, w1: f64) -> HeldOut {
     let meas = spec.measurement();
-    let eval = |test: &Prepared, p: &[f64], only_late: bool| -> (f64, usize, f64) {
+    let eval = |test: &Prepared, p: &[f64], only_late: bool| -> (f64, usize, f64, AugmentedModel) {
         let coefs = if meas.is_empty() {
             vec![]
         } else {
@@ -446,9 +471,9 @@ pub fn heldout(tests: &[Prepared], spec: &Spec, fit_p: &[f64], dmax: f64, w1: f6
             n += 1;
             pk = pk.max(x.abs());
         }
-        (ss, n, pk)
+        (ss, n, pk, spec.model(p))
     };
-    let parts: Vec<(f64, usize, f64)> = if tests.len() == 1 {
+    let parts: Vec<(f64, usize, f64, AugmentedModel)> = if tests.len() == 1 {
         let u = [Use { test: &tests[0], rows: tests[0].m_early }];
         let f = fit_spec_with(&u, spec, &[fit_p.to_vec()], dmax, w1, 40, 0);
         vec![eval(&tests[0], &f.p, true)]
@@ -464,5 +489,5 @@ pub fn heldout(tests: &[Prepared], spec: &Spec, fit_p: &[f64], dmax: f64, w1: f6
     };
     let ss: f64 = parts.iter().map(|x| x.0).sum();
     let n: usize = parts.iter().map(|x| x.1).sum();
-    HeldOut { rms_m: (ss / n.max(1) as f64).sqrt(), peak_m: parts.iter().fold(0.0, |a, x| a.max(x.2)) }
+    HeldOut { rms_m: (ss / n.max(1) as f64).sqrt(), peak_m: parts.iter().fold(0.0, |a, x| a.max(x.2)), models: parts.iter().map(|x| x.3).collect() }
 }

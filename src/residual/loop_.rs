@@ -10,13 +10,13 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::campaign::{fit_spec, fit_spec_with, heldout, plain_residual, std_errors, GlsProblem, HeldOut, Prepared, Spec, SpecFit, Use};
+use super::campaign::{fit_spec, SeatKernel, fit_spec_with, heldout, plain_residual, std_errors, GlsProblem, HeldOut, Prepared, Spec, SpecFit, Use};
 use super::diagnose::{diagnose, Diagnostics};
 use super::effects::Effect;
 use super::gates::{first_failed, significance, GateConfig, Significance, AMBIGUITY_COSINE};
 use super::noise::NoiseParams;
 use crate::fit::{fit, FitOptions, FitSeries, ModelKind};
-use crate::lumped::exact::Oscillator;
+use super::augmented::AugmentedModel;
 use crate::lumped::{DampingMode, Spring};
 use crate::reduce::{reduce, ReduceOptions};
 use crate::testdata::TestRecord;
@@ -44,6 +44,11 @@ pub struct LoopOptions {
     /// Noise floor / assumption when a record has no pre-trigger window: per-channel accelerometer
     /// noise [m/s^2] (None: a pre-trigger window is required).
     pub assumed_sigma_mps2: Option<f64>,
+    /// Seat-noise kernel of the noise model.
+    pub seat_kernel: SeatKernel,
+    /// Noise kernels with the exact per-sample weights of the reduction's double trapezoid integration
+    /// (false: midpoint quadrature of the continuous kernels on the half grid spacing).
+    pub discrete_kernels: bool,
 }
 
 impl Default for LoopOptions {
@@ -58,6 +63,8 @@ impl Default for LoopOptions {
             gates: GateConfig::default(),
             max_heldout: 4,
             assumed_sigma_mps2: None,
+            seat_kernel: SeatKernel::Trajectory,
+            discrete_kernels: false,
         }
     }
 }
@@ -161,6 +168,9 @@ pub struct LoopReport {
     pub model: ModelKind,
     /// Notes.
     pub notes: Vec<String>,
+    /// Models that predicted each held-out test: baseline, final (for truth comparisons).
+    #[serde(skip)]
+    pub heldout_models: [Vec<AugmentedModel>; 2],
     /// Plot data: per test `(t, baseline residual, final residual)` on the grid [s, m, m].
     #[serde(skip)]
     pub residual_curves: Vec<(String, Vec<f64>, Vec<f64>, Vec<f64>)>,
@@ -258,37 +268,46 @@ pub fn run_loop(mut tests: Vec<Prepared>, mass_kg: f64, o: &LoopOptions) -> Resu
         Spring::Bilinear { k1, k2, dbot } => vec![k1, k2, dbot, m.damping_ratio],
     };
     let w1 = m.omega1();
-    let osc = Oscillator { c: 2.0 * m.damping_ratio * w1, w2: w1 * w1 };
     for t in tests.iter_mut() {
-        t.set_whitener(osc)?;
+        t.set_whitener(&AugmentedModel::plain(m), o.seat_kernel, o.discrete_kernels)?;
     }
     let dmax = dmax_of(&tests);
-    let mut wosc = osc;
+    // declared-model parameters the noise model was built with
+    let mut wp = start.clone();
     let uses = full_uses(&tests);
     let base_spec = Spec { kind: o.kind, damping: o.damping, mass_kg, effects: vec![] };
-    let baseline = fit_spec(&uses, &base_spec, &[start], dmax, w1, 200);
+    let mut baseline = fit_spec(&uses, &base_spec, &[start], dmax, w1, 200);
+    drop(uses);
+    // the trajectory kernel follows the GLS baseline (one rebuild and refit)
+    if o.seat_kernel == SeatKernel::Trajectory && kernel_moved(o.seat_kernel, &base_spec, &baseline.p, &wp) {
+        wp = baseline.p.clone();
+        let model = base_spec.model(&baseline.p);
+        for t in tests.iter_mut() {
+            t.set_whitener(&model, o.seat_kernel, o.discrete_kernels)?;
+        }
+        baseline = fit_spec(&full_uses(&tests), &base_spec, &[baseline.p.clone()], dmax, w1, 100);
+    }
     let base_ho = heldout(&tests, &base_spec, &baseline.p, dmax, w1);
     let mut current = baseline.clone();
-    let mut current_ho = base_ho;
+    let mut current_ho = base_ho.clone();
     let mut accepted = Vec::new();
     let mut ambiguous = Vec::new();
     let mut candidates = Vec::new();
     let mut notes = Vec::new();
-    drop(uses);
     for round in 1..=o.k_max {
-        // the seat-noise kernel follows the current model's first phase: rebuild the whiteners when it
-        // moved by more than 2 %, and refit the current model under them (candidates of a round are
-        // always compared under one noise model)
-        let (cw, cz) = (current.spec.w1(&current.p), current.p[current.spec.n_base() - 1]);
-        let (ww, wz) = (wosc.w2.sqrt(), wosc.c / (2.0 * wosc.w2.sqrt()));
-        if round > 1 && ((cw - ww).abs() > 0.02 * ww || (cz - wz).abs() > 0.02 * wz.max(0.05)) {
-            wosc = Oscillator { c: 2.0 * cz * cw, w2: cw * cw };
+        // the seat-noise kernel follows the current model (its first phase, or its trajectory): rebuild
+        // the whiteners when a declared-model parameter moved by more than 2 %, and refit the current
+        // model under them (candidates of a round are always compared under one noise model)
+        let nb = current.spec.n_base();
+        if round > 1 && kernel_moved(o.seat_kernel, &current.spec, &current.p, &wp) {
+            wp = current.p[..nb].to_vec();
+            let model = current.spec.model(&current.p);
             for t in tests.iter_mut() {
-                t.set_whitener(wosc)?;
+                t.set_whitener(&model, o.seat_kernel, o.discrete_kernels)?;
             }
             current = fit_spec(&full_uses(&tests), &current.spec, &[current.p.clone()], dmax, w1, 100);
             current_ho = heldout(&tests, &current.spec, &current.p, dmax, w1);
-            notes.push(format!("round {round}: noise model rebuilt for w1 = {cw:.1} rad/s, zeta = {cz:.3}"));
+            notes.push(format!("round {round}: noise model rebuilt for w1 = {:.1} rad/s, zeta = {:.3}", current.spec.w1(&wp), wp[nb - 1]));
         }
         let uses = full_uses(&tests);
         let cands: Vec<Effect> = o.library.iter().copied().filter(|e| !current.spec.effects.contains(e)).collect();
@@ -366,7 +385,7 @@ pub fn run_loop(mut tests: Vec<Prepared>, mass_kg: f64, o: &LoopOptions) -> Resu
         });
         let (e, f, _, _, _) = &fits[best];
         current = f.clone();
-        current_ho = ho_of[best].expect("a passing candidate was held-out evaluated");
+        current_ho = ho_of[best].clone().expect("a passing candidate was held-out evaluated");
         if let Some(j) = rival {
             ambiguous = vec![*e, fits[j].0];
             notes.push(format!(
@@ -426,7 +445,20 @@ pub fn run_loop(mut tests: Vec<Prepared>, mass_kg: f64, o: &LoopOptions) -> Resu
         model: o.kind,
         notes,
         residual_curves,
+        heldout_models: [base_ho.models.clone(), current_ho.models.clone()],
     })
+}
+
+/// True when the noise model built at declared-model parameters `wp` is stale at `p`: the first
+/// phase's `w1` or `zeta` moved by more than 2 % (first-phase kernel), or any declared-model parameter
+/// did (trajectory kernel; zeta relative to max(zeta, 0.05)).
+fn kernel_moved(kernel: SeatKernel, spec: &Spec, p: &[f64], wp: &[f64]) -> bool {
+    let nb = spec.n_base();
+    let rel = |a: f64, b: f64, floor: f64| (a - b).abs() > 0.02 * b.abs().max(floor);
+    match kernel {
+        SeatKernel::FirstPhase => rel(spec.w1(p), spec.w1(wp), 0.0) || rel(p[nb - 1], wp[nb - 1], 0.05),
+        SeatKernel::Trajectory => (0..nb).any(|j| rel(p[j], wp[j], if j == nb - 1 { 0.05 } else { 0.0 })),
+    }
 }
 
 fn parameters(tests: &[Prepared], fit: &SpecFit) -> Vec<ParamEstimate> {

@@ -14,4 +14,5 @@ pub mod report;
 pub mod synth;
 
 pub use effects::Effect;
+pub use campaign::SeatKernel;
 pub use loop_::{prepare, run_loop, LoopOptions, LoopReport};

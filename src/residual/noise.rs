@@ -25,7 +25,87 @@ use nalgebra::DMatrix;
 use serde::Serialize;
 
 use crate::lumped::exact::Oscillator;
+use crate::lumped::solver::Phases;
+use crate::lumped::LumpedModel;
 use crate::{Error, Result};
+
+/// How the model propagates seat-channel noise (the `H` of `int int n_s - H n_s`).
+#[derive(Debug, Clone)]
+pub enum SeatResponse {
+    /// The baseline oscillator's first (pre-bottoming) phase, time-invariant.
+    FirstPhase(Oscillator),
+    /// The declared model linearised along its trajectory: the phase (k1 or k2, and its damping) at
+    /// each time from the compression `x = -cg_disp` of the model response on the full-rate times
+    /// `t`, with the velocity jump `-(c_new - c_old) dx` of a damping step at `Dbot` when the phase
+    /// switches (the tangent of a trajectory crossing a discontinuous damping force).
+    Trajectory {
+        /// The declared model (its phases).
+        model: LumpedModel,
+        /// Full-rate times [s].
+        t: Vec<f64>,
+        /// Model compression at `t` [m].
+        x: Vec<f64>,
+    },
+}
+
+impl SeatResponse {
+    /// Unit-velocity impulse response `g(t_j, u_l)`, `u_l = (l + 1/2) du`, as an `m x nq` matrix
+    /// (zero for `u_l >= t_j`).
+    fn impulse(&self, tg: &[f64], du: f64, nq: usize, off: f64) -> DMatrix<f64> {
+        let m = tg.len();
+        let mut g = DMatrix::zeros(m, nq);
+        match self {
+            SeatResponse::FirstPhase(osc) => {
+                for j in 0..m {
+                    for l in 0..nq {
+                        let u = (l as f64 + off) * du;
+                        if u >= tg[j] {
+                            break;
+                        }
+                        g[(j, l)] = osc.transition(tg[j] - u).e[0][1];
+                    }
+                }
+            }
+            SeatResponse::Trajectory { model, t, x } => {
+                let ph = Phases::of(model);
+                let p2 = ph.p2.map(|(o, _)| o).unwrap_or(ph.p1);
+                let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
+                let x_at = |s: f64| {
+                    let f = ((s - t[0]) / dt).clamp(0.0, (t.len() - 1) as f64);
+                    let i = (f.floor() as usize).min(t.len() - 2);
+                    x[i] + (f - i as f64) * (x[i + 1] - x[i])
+                };
+                // phase of lattice interval [i du, (i+1) du] (0: first, 1: bottomed)
+                let phase: Vec<usize> = (0..nq).map(|i| usize::from(x_at((i as f64 + 0.5) * du) > ph.dbot)).collect();
+                let osc = [ph.p1, p2];
+                let full = [osc[0].transition(du), osc[1].transition(du)];
+                let half = [osc[0].transition(du / 2.0), osc[1].transition(du / 2.0)];
+                // grid time t_j sits on lattice boundary b_j = t_j / du
+                let b: Vec<usize> = tg.iter().map(|&tj| (tj / du).round() as usize).collect();
+                let step = |e: &[[f64; 2]; 2], s: (f64, f64)| (e[0][0] * s.0 + e[0][1] * s.1, e[1][0] * s.0 + e[1][1] * s.1);
+                for l in 0..nq {
+                    // start at u_l with unit velocity, to the boundary l + 1
+                    let mut s = step(if off > 0.0 { &half[phase[l]].e } else { &full[phase[l]].e }, (0.0, 1.0));
+                    let mut j = b.partition_point(|&bj| bj <= l);
+                    for i in (l + 1)..=nq {
+                        while j < m && b[j] == i {
+                            g[(j, l)] = s.0;
+                            j += 1;
+                        }
+                        if i >= nq || j >= m {
+                            break;
+                        }
+                        if phase[i] != phase[i - 1] {
+                            s.1 -= (osc[phase[i]].c - osc[phase[i - 1]].c) * s.0;
+                        }
+                        s = step(&full[phase[i]].e, s);
+                    }
+                }
+            }
+        }
+        g
+    }
+}
 
 /// Noise parameters of one test.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -75,29 +155,45 @@ pub struct Whitener {
 }
 
 impl Whitener {
-    /// Build for grid times `tg` (all > 0, increasing, uniform spacing) with the baseline oscillator
-    /// (first phase) `osc`.
-    pub fn build(np: &NoiseParams, tg: &[f64], osc: Oscillator) -> Result<Whitener> {
+    /// Build for grid times `tg` (all > 0, increasing, uniform spacing) with the seat-noise response
+    /// `seat`: the baseline oscillator's first phase (time-invariant) or the piecewise response
+    /// linearised along the model's trajectory.
+    pub fn build(np: &NoiseParams, tg: &[f64], seat: &SeatResponse, discrete: bool) -> Result<Whitener> {
         let m = tg.len();
         let dg = if m > 1 { tg[1] - tg[0] } else { tg[0] };
-        let du = dg / 2.0;
         let tmax = tg[m - 1];
-        let nq = (tmax / du).ceil() as usize;
-        let ko = |tau: f64| -tau;
-        let ks = |tau: f64| tau - osc.transition(tau).e[0][1];
+        // lattice: midpoints at half the grid spacing (quadrature of the continuous kernels), or the
+        // samples themselves with the exact weights of the double trapezoid integration (`discrete`)
+        let (du, off) = if discrete { (np.dt_s, 0.0) } else { (dg / 2.0, 0.5) };
+        let nq = if discrete { (tmax / du).round() as usize } else { (tmax / du).ceil() as usize };
+        let g = seat.impulse(tg, du, nq, off);
         let mut go = DMatrix::zeros(m, nq);
         let mut gs = DMatrix::zeros(m, nq);
         let sq = du.sqrt();
         // kernels on the lattice tau = t_j - u_l
         for j in 0..m {
             for l in 0..nq {
-                let u = (l as f64 + 0.5) * du;
+                let u = (l as f64 + off) * du;
+                if discrete {
+                    // unit sample at u_l through two trapezoid integrations from t = 0, evaluated at
+                    // t_j (l = 0 carries half weight); the model sees a hat of area dt (dt/2 at 0)
+                    let i = (tg[j] / du).round() as usize;
+                    if l > i {
+                        break;
+                    }
+                    let w = if l == 0 { (2 * i) as f64 - 1.0 } else if l == i { 0.25 } else { (i - l) as f64 } * du * du;
+                    let w = if l == 0 { w / 4.0 * 1.0 } else { w };
+                    let area = if l == 0 { du / 2.0 } else { du };
+                    go[(j, l)] = -w / sq;
+                    gs[(j, l)] = (w - g[(j, l)] * area) / sq;
+                    continue;
+                }
                 if u >= tg[j] {
                     break;
                 }
                 let tau = tg[j] - u;
-                go[(j, l)] = ko(tau) * sq;
-                gs[(j, l)] = ks(tau) * sq;
+                go[(j, l)] = -tau * sq;
+                gs[(j, l)] = (tau - g[(j, l)]) * sq;
             }
         }
         let qo = np.sigma_occ_mps2.powi(2) * np.dt_s;
@@ -106,7 +202,11 @@ impl Whitener {
         if np.n_pretrigger > 0 {
             let n = np.n_pretrigger as f64;
             let co: Vec<f64> = tg.iter().map(|t| t * t / 2.0).collect();
-            let cs: Vec<f64> = tg.iter().map(|&t| t * t / 2.0 - (1.0 - osc.transition(t).e[0][0]) / osc.w2).collect();
+            let cs: Vec<f64> = match seat {
+                SeatResponse::FirstPhase(osc) => tg.iter().map(|&t| t * t / 2.0 - (1.0 - osc.transition(t).e[0][0]) / osc.w2).collect(),
+                // step response = quadrature of the impulse response over the lattice
+                SeatResponse::Trajectory { .. } => (0..m).map(|j| gs.row(j).sum() * sq).collect(),
+            };
             let (vo, vs) = (np.sigma_occ_mps2.powi(2) / n, np.sigma_seat_mps2.powi(2) / n);
             for j in 0..m {
                 for k in 0..m {

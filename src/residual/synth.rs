@@ -80,6 +80,11 @@ pub struct Truth {
     pub params: Vec<f64>,
     /// Per-test values of a measurement effect (SI: m/s^2, m/s^3, s delay, gain).
     pub per_test: Vec<f64>,
+    /// Noise-free truth per test from t = 0: times [s], seat acceleration [m/s^2], relative C.G.
+    /// displacement [m] (measurement effects not applied; the pan displacement included for the
+    /// out-of-library effect).
+    #[serde(skip)]
+    pub curves: Vec<(Vec<f64>, Vec<f64>, Vec<f64>)>,
 }
 
 /// The true declared model: bilinear, 145 lb, k1 = 1000 lb/in, k2 = 2000 lb/in, Dbot = 0.75 in,
@@ -146,6 +151,7 @@ pub fn generate(cfg: &SynthConfig) -> Result<(Vec<TestRecord>, Truth)> {
     let n_pre = (cfg.t_pre_s / dt).round() as usize;
     let mut records = Vec::new();
     let mut per_test = Vec::new();
+    let mut curves = Vec::new();
     let table1 = crate::paper::data::table1()?;
     for i in 0..cfg.n_tests {
         let (t, a) = table1[i % table1.len()].stats.pulse("synth")?.sample(dt, cfg.t_end_s);
@@ -224,7 +230,13 @@ pub fn generate(cfg: &SynthConfig) -> Result<(Vec<TestRecord>, Truth)> {
         };
         channel(&mut seat, &mut rng);
         channel(&mut occf, &mut rng);
-        let _ = pan;
+        let mut d_true = resp.cg_disp_m.clone();
+        if let Some((pd, _)) = &pan {
+            for (d, p) in d_true.iter_mut().zip(pd) {
+                *d += p;
+            }
+        }
+        curves.push((t.clone(), a.clone(), d_true));
         records.push(TestRecord { name: format!("test{:02}", i + 1), time_s: time, seat_accel_mps2: seat, occupant_accel_mps2: Some(occf), cg_disp_m: None });
     }
     let name = match effect {
@@ -232,7 +244,7 @@ pub fn generate(cfg: &SynthConfig) -> Result<(Vec<TestRecord>, Truth)> {
         Some(None) => OUT_OF_LIBRARY.to_string(),
         Some(Some(e)) => e.name().to_string(),
     };
-    Ok((records, Truth { config: cfg.clone(), model, effect: name, params, per_test }))
+    Ok((records, Truth { config: cfg.clone(), model, effect: name, params, per_test, curves }))
 }
 
 /// CSV text of a raw-pair record in the contract: `time[s],seat_accel[g],occupant_accel[g]`.
