@@ -210,7 +210,7 @@ fn calibration_of_diagnostics() {
     let n: u64 = std::env::var("EGRESS_CAL_SEEDS").ok().and_then(|v| v.parse().ok()).unwrap_or(40);
     let rate: f64 = std::env::var("EGRESS_CAL_RATE").ok().and_then(|v| v.parse().ok()).unwrap_or(2000.0);
     let variants: Vec<(SeatKernel, bool)> = match std::env::var("EGRESS_CAL_VARIANTS").as_deref() {
-        Ok("new") => vec![(SeatKernel::Trajectory, true)],
+        Ok("new") => vec![(SeatKernel::Trajectory, false)],
         _ => vec![(SeatKernel::FirstPhase, false), (SeatKernel::Trajectory, false), (SeatKernel::FirstPhase, true), (SeatKernel::Trajectory, true)],
     };
     for (kernel, discrete) in variants {

@@ -142,7 +142,9 @@ impl NoiseParams {
         if !(so > 0.0 && ss > 0.0) {
             return Err(Error::input(src, "pre-trigger window has zero variance on a channel: the noise model cannot be estimated (add --sigma-accel)"));
         }
-        Ok(NoiseParams { sigma_occ_mps2: so, sigma_seat_mps2: ss, dt_s: dt, n_pretrigger: n, sigma_disp_m: 1e-7, source: "pretrigger" })
+        // sigma_disp is a numerical floor only: an accelerometer reduction has no white displacement
+        // error (a 0.1 um floor over-predicted the 10 kHz noise by 40 %, validation/loop/README.md).
+        Ok(NoiseParams { sigma_occ_mps2: so, sigma_seat_mps2: ss, dt_s: dt, n_pretrigger: n, sigma_disp_m: 1e-9, source: "pretrigger" })
     }
 }
 
