@@ -118,8 +118,16 @@ pub fn interpolate(points: &[(f64, f64)], x: f64) -> f64 {
         [] => 0.0,
         [(_, y)] => *y,
         _ => {
-            let xs: Vec<f64> = points.iter().map(|p| p.0).collect();
-            let (i, w) = bracket(&xs, x);
+            let n = points.len();
+            if x <= points[0].0 {
+                return points[0].1;
+            }
+            if x >= points[n - 1].0 {
+                return points[n - 1].1;
+            }
+            let i = points.partition_point(|p| p.0 <= x).saturating_sub(1).min(n - 2);
+            let dx = points[i + 1].0 - points[i].0;
+            let w = if dx > 0.0 { (x - points[i].0) / dx } else { 0.0 };
             points[i].1 * (1.0 - w) + points[i + 1].1 * w
         }
     }

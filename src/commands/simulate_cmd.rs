@@ -9,6 +9,7 @@ use crate::output::{write_atomic, write_json};
 use crate::paper::pulse::TowerStats;
 use crate::plot::{draw, Chart, Line};
 use crate::ron_io::parse_ron;
+use crate::scenario::simulate::peak;
 use crate::scenario::{simulate, Method, PulseChoice, ScenarioSpec, Simulation};
 use crate::testdata::cg_csv;
 use crate::units::{G, INCH};
@@ -175,10 +176,6 @@ pub fn write_outputs(dir: &std::path::Path, s: &Simulation) -> Result<()> {
         1000,
         380,
     )
-}
-
-fn peak(v: &[f64]) -> f64 {
-    v.iter().copied().fold(0.0, f64::max)
 }
 
 /// Run the command.

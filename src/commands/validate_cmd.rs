@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use crate::scenario::validation::run as validate;
+use crate::scenario::validation::{markdown, run as validate};
 use crate::Result;
 
 /// Arguments of `egress validate-multibody`.
@@ -22,8 +22,7 @@ pub fn run(a: &ValidateArgs) -> Result<()> {
     bar.enable_steady_tick(std::time::Duration::from_millis(200));
     let rep = validate(Some(&a.out))?;
     bar.finish_and_clear();
-    print!("{}", std::fs::read_to_string(a.out.join("validation.md")).unwrap_or_default());
-    let _ = rep;
+    print!("{}", markdown(&rep));
     println!("\nwrote {}", a.out.display());
     Ok(())
 }

@@ -47,7 +47,8 @@ pub struct LmResult {
     pub converged: bool,
 }
 
-fn sse(r: &[f64]) -> f64 {
+/// Sum of squared residuals.
+pub fn sse(r: &[f64]) -> f64 {
     r.iter().map(|x| x * x).sum()
 }
 

@@ -21,7 +21,7 @@ use statrs::distribution::{ContinuousCDF, StudentsT};
 use crate::lumped::DampingMode;
 use crate::units::{INCH, LBF_PER_IN, LB_MASS};
 use crate::{Error, Result};
-use lm::{jacobian, minimize, LmOptions, Problem};
+use lm::{jacobian, minimize, sse, LmOptions, Problem};
 pub use problem::{FitSeries, LumpedProblem, ModelKind};
 pub use report::{Estimate, FitReport, TestError};
 
@@ -58,10 +58,6 @@ const K_SCALE: f64 = 1.0e5;
 const COARSE_SAMPLES: usize = 750;
 /// Largest sample interval in the coarse searches [s].
 const COARSE_DT: f64 = 1.0e-3;
-
-fn sse(r: &[f64]) -> f64 {
-    r.iter().map(|x| x * x).sum()
-}
 
 fn solve_free(prob: &LumpedProblem, p0: &[f64], lo: &[f64], hi: &[f64], scale: &[f64], iters: usize) -> lm::LmResult {
     let opts = LmOptions { max_iters: iters, ..LmOptions::default() };

@@ -50,19 +50,10 @@ pub struct PiecewisePulse {
 }
 
 impl PiecewisePulse {
-    /// Acceleration [m/s^2] at time `t` [s] (0 before the first point, last value after the last).
+    /// Acceleration [m/s^2] at time `t` [s]: linear between the breakpoints, held at the end values
+    /// (the first breakpoint is `(0, 0)`, so the pulse is 0 before it).
     pub fn accel_mps2(&self, t: f64) -> f64 {
-        let p = &self.points;
-        if t <= p[0].0 {
-            return if t < p[0].0 { 0.0 } else { p[0].1 };
-        }
-        for w in p.windows(2) {
-            if t <= w[1].0 {
-                let f = (t - w[0].0) / (w[1].0 - w[0].0);
-                return w[0].1 + f * (w[1].1 - w[0].1);
-            }
-        }
-        p[p.len() - 1].1
+        crate::body::pulse::interpolate(&self.points, t)
     }
 
     /// Sample on `0, dt, 2 dt, ...` up to `t_end` [s]: `(time [s], accel [m/s^2])`.

@@ -262,9 +262,7 @@ pub fn run(out_dir: Option<&Path>, write_curves: bool) -> Result<Reproduction> {
     for (i, c) in cases.iter().enumerate() {
         let (s, b, l) = shape(c, &tc, &ac)?;
         shape_lines.push(Line::new(format!("{} bilinear", c.id), tc.clone(), b.iter().map(|x| x / INCH).collect(), i));
-        if c.human {
-            let _ = l;
-        } else {
+        if !c.human {
             shape_lines.push(Line::new(format!("{} linear", c.id), tc.clone(), l.iter().map(|x| x / INCH).collect(), 7 - i));
         }
         shapes.push(s);

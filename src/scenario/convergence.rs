@@ -6,6 +6,7 @@ use serde::Serialize;
 
 use super::build::build;
 use super::settle::settle;
+use super::simulate::rail_displacement;
 use super::spec::ScenarioSpec;
 use crate::multibody::{run, JointMethod};
 use crate::Result;
@@ -58,8 +59,7 @@ fn curve(spec: &ScenarioSpec, settled: &super::build::Scenario, method: JointMet
     let t0 = std::time::Instant::now();
     let r = run(&settled.assembly, &settings)?;
     let wall = t0.elapsed().as_secs_f64();
-    let u = settled.rail_axis;
-    let d: Vec<f64> = r.cg_m.iter().map(|c| (c - r.cg_m[0]).dot(&u)).collect();
+    let d = rail_displacement(&r, &settled.rail_axis);
     Ok((r.time_s.clone(), d, wall, r.len() - 1))
 }
 

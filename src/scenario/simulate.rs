@@ -83,7 +83,14 @@ pub struct Summary {
     pub notes: Vec<String>,
 }
 
-fn peak(v: &[f64]) -> f64 {
+/// C.G. displacement along the unit `rail` axis from the first sample [m] (the CSV contract's
+/// `cg_disp`: negative toward the pan when `rail` points up).
+pub fn rail_displacement(r: &Record, rail: &Vector3<f64>) -> Vec<f64> {
+    r.cg_m.iter().map(|c| (c - r.cg_m[0]).dot(rail)).collect()
+}
+
+/// Largest value of `v`, at least 0.
+pub fn peak(v: &[f64]) -> f64 {
     v.iter().copied().fold(0.0, f64::max)
 }
 
@@ -99,8 +106,7 @@ pub fn simulate(spec: &ScenarioSpec, src: &str) -> Result<Simulation> {
     let a = &sc.assembly;
     let m_occ = a.total_mass();
     let u = sc.rail_axis;
-    let cg0 = r.cg_m[0];
-    let cg_disp: Vec<f64> = r.cg_m.iter().map(|c| (c - cg0).dot(&u)).collect();
+    let cg_disp = rail_displacement(&r, &u);
     let seat_accel: Vec<f64> = r.time_s.iter().map(|&t| a.desc().motion.state(t).acceleration.dot(&u)).collect();
     let sys: Vec<Vector3<f64>> = r.cg_m.iter().map(|c| c * (m_occ / (m_occ + sc.seat_mass_kg))).collect();
     let lumbar = joint_load(a, &r, "P")?;

@@ -169,7 +169,8 @@ fn opt(v: Option<(f64, f64)>) -> (String, String) {
     v.map_or(("-".into(), "-".into()), |(t, d)| (format!("{t:.3}"), format!("{d:.2}")))
 }
 
-fn markdown(r: &Report) -> String {
+/// The report as Markdown tables (`validation.md`).
+pub fn markdown(r: &Report) -> String {
     let mut s = String::from("## Convergence (GEBOD 50th, ACES II, 0.5 s)\n\n| run | method | dt [s] | peak [mm] | wall per step [us] |\n|---|---|---|---|---|\n");
     for x in &r.convergence.runs {
         s.push_str(&format!("| {} | {} | {:e} | {:.2} | {:.1} |\n", x.label, x.method, x.dt_s, x.peak_m * 1e3, x.wall_per_step_s * 1e6));
