@@ -1,7 +1,7 @@
 //! `egress` command line: a thin clap dispatcher over the library's commands.
 
 use clap::{Parser, Subcommand};
-use egress::commands::{dri_cmd, fit_cmd, loop_cmd, lumped_cmd, paper_cmd, reduce_cmd, simulate_cmd, synth_cmd, validate_cmd};
+use egress::commands::{dri_cmd, fit_cmd, loop_cmd, lumped_cmd, paper_cmd, reduce_cmd, simulate_cmd, synth_cmd, tower_cmd, validate_cmd};
 
 /// egress: what an ejection seat does to the person in it.
 #[derive(Parser, Debug)]
@@ -31,6 +31,8 @@ enum Command {
     Loop(loop_cmd::LoopArgs),
     /// Write synthetic test campaigns with a known model plus one effect (truth in a side file).
     Synth(synth_cmd::SynthArgs),
+    /// The loop on the seed paper's tower tests: Table 1 statistics vs the Table 2 bilinear model.
+    TowerLoop(tower_cmd::TowerArgs),
 }
 
 fn main() {
@@ -55,6 +57,7 @@ fn main() {
         Command::Dri(a) => dri_cmd::run(a),
         Command::Loop(a) => loop_cmd::run(a),
         Command::Synth(a) => synth_cmd::run(a),
+        Command::TowerLoop(a) => tower_cmd::run(a),
     };
     if let Err(e) = result {
         let msg = e.to_string().replace('\n', " ");

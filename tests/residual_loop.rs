@@ -13,8 +13,8 @@ use egress::units::{INCH, LBF_PER_IN, LB_MASS};
 
 fn report(s: &Scenario) {
     eprintln!(
-        "{:<18} seeds {:>3} any {:>3} identified {:>3} halved {:>3} median reduction {:.2} unexplained/ambiguous {:>3} raising {:>2} confident raising {:>2} clean {:>3} truth: halved {:>3} median reduction {:.2}",
-        s.effect, s.seeds, s.any_accepted, s.identified, s.identified_heldout_halved, s.median_heldout_reduction, s.unexplained_or_ambiguous, s.accepted_raising_heldout, s.confident_raising_heldout, s.verdict_clean, s.identified_truth_halved, s.median_truth_reduction
+        "{:<18} seeds {:>3} any {:>3} identified {:>3} halved {:>3} median reduction {:.2} unexplained/ambiguous {:>3} raising {:>2} confident raising {:>2} clean {:>3} truth: halved {:>3} median reduction {:.2} noise-free record: halved {:>3} median reduction {:.2}",
+        s.effect, s.seeds, s.any_accepted, s.identified, s.identified_heldout_halved, s.median_heldout_reduction, s.unexplained_or_ambiguous, s.accepted_raising_heldout, s.confident_raising_heldout, s.verdict_clean, s.identified_truth_halved, s.median_truth_reduction, s.identified_noisefree_halved, s.median_noisefree_reduction
     );
 }
 

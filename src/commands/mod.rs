@@ -10,4 +10,5 @@ pub mod pulse_input;
 pub mod reduce_cmd;
 pub mod simulate_cmd;
 pub mod synth_cmd;
+pub mod tower_cmd;
 pub mod validate_cmd;

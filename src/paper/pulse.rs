@@ -68,13 +68,22 @@ impl PiecewisePulse {
 impl TowerStats {
     /// Build the reconstructed pulse; `src` names the test in errors.
     pub fn pulse(&self, src: &str) -> Result<PiecewisePulse> {
+        self.pulse_with_onset(src, ONSET_G_PER_S)
+    }
+
+    /// The reconstructed pulse with a catapult onset rate `onset_g_per_s` [g/s] instead of
+    /// [`ONSET_G_PER_S`] (for studies of the shape's one free estimate).
+    pub fn pulse_with_onset(&self, src: &str, onset_g_per_s: f64) -> Result<PiecewisePulse> {
+        if !(onset_g_per_s.is_finite() && onset_g_per_s > 0.0) {
+            return Err(Error::invalid(src, "onset_g_per_s", format!("must be > 0, got {onset_g_per_s}")));
+        }
         let TowerStats { peak_g: p, max_vel_ft_per_s: v, t_max_vel_s: tv, t_thrust_end_s: te } = *self;
         for (f, x) in [("peak_g", p), ("max_vel_ft_per_s", v), ("t_max_vel_s", tv), ("t_thrust_end_s", te)] {
             if !(x.is_finite() && x > 0.0) {
                 return Err(Error::invalid(src, f, format!("must be > 0, got {x}")));
             }
         }
-        let tr = p / ONSET_G_PER_S;
+        let tr = p / onset_g_per_s;
         let td = tr + DECAY_S;
         let tf = te.min(tv - TAIL_S);
         if tf <= td {

@@ -7,6 +7,8 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::augmented::AugmentedModel;
+use super::campaign::Prepared;
+use crate::reduce::{reduce, ReduceOptions};
 use super::effects::Effect;
 use super::loop_::{prepare, run_loop, LoopOptions};
 use super::synth::{generate, SynthConfig, OUT_OF_LIBRARY};
@@ -32,6 +34,13 @@ pub struct SeedOutcome {
     /// held-out tests of (model that predicted the test, driven by the noise-free seat pulse) minus
     /// (noise-free relative displacement).
     pub truth_heldout_m: [f64; 2],
+    /// Held-out error against the noise-free measured record, before / after [m]: the loop's own
+    /// held-out predictions (model fitted without the test, measurement coefficients fitted on the
+    /// test's first half) driven by the noise-free seat pulse, against the same campaign generated
+    /// with zero noise, zero channel bias and no digitizing (the injected effect and its per-test
+    /// values are identical: same RNG stream). This is the held-out error with the irreducible noise
+    /// of the held-out record taken out; measurement artefacts are part of it.
+    pub noisefree_heldout_m: [f64; 2],
     /// Baseline diagnostics (Ljung-Box p, independence p, whitened RSS per residual).
     pub baseline_diag: [f64; 3],
 }
@@ -44,6 +53,22 @@ fn truth_rms(models: &[AugmentedModel], curves: &[(Vec<f64>, Vec<f64>, Vec<f64>)
         n += d.len();
     }
     (ss / n.max(1) as f64).sqrt()
+}
+
+/// The campaign of `cfg` generated again without noise, channel bias or digitizing (same RNG stream,
+/// so the same injected effect and per-test values), reduced like the data; `noisy` supplies the
+/// grid and noise parameters (unused by plain residuals).
+fn noise_free_records(cfg: &SynthConfig, noisy: &[Prepared], o: &LoopOptions) -> Result<Vec<Prepared>> {
+    let quiet = SynthConfig { sigma_g: 0.0, lsb_g: 0.0, channel_bias_g: 0.0, ..cfg.clone() };
+    let (recs, _) = generate(&quiet)?;
+    recs.iter()
+        .zip(noisy)
+        .map(|(rec, p)| {
+            let occ = rec.occupant_accel_mps2.as_deref().unwrap_or(&[]);
+            let red = reduce(&rec.name, &rec.time_s, &rec.seat_accel_mps2, occ, &ReduceOptions { remove_pretrigger_mean: true, cfc: None })?;
+            Prepared::new(&rec.name, red.time_s, red.seat_accel_mps2, red.cg_disp_m, p.noise, o.grid_points, o.split)
+        })
+        .collect()
 }
 
 /// Aggregated numbers of one scenario.
@@ -74,6 +99,11 @@ pub struct Scenario {
     pub identified_truth_halved: usize,
     /// Median relative reduction of the held-out error against the truth over identified seeds.
     pub median_truth_reduction: f64,
+    /// Identified seeds whose held-out error against the noise-free measured record fell by >= 50 %.
+    pub identified_noisefree_halved: usize,
+    /// Median relative reduction of the held-out error against the noise-free measured record over
+    /// identified seeds.
+    pub median_noisefree_reduction: f64,
     /// Per-seed outcomes.
     pub outcomes: Vec<SeedOutcome>,
 }
@@ -86,6 +116,7 @@ pub fn scenario(base: &SynthConfig, effect: Option<&str>, seeds: std::ops::Range
             let cfg = SynthConfig { effect: effect.map(String::from), seed, ..base.clone() };
             let (recs, truth) = generate(&cfg)?;
             let tests = prepare(&recs, o)?;
+            let clean = noise_free_records(&cfg, &tests, o)?;
             let r = run_loop(tests, cfg.weight_lb * LB_MASS, o)?;
             Ok(SeedOutcome {
                 seed,
@@ -94,7 +125,8 @@ pub fn scenario(base: &SynthConfig, effect: Option<&str>, seeds: std::ops::Range
                 ambiguous: r.ambiguous.iter().map(|e| e.name()).collect(),
                 heldout_before_m: r.heldout.before_m,
                 heldout_after_m: r.heldout.after_m,
-                truth_heldout_m: [truth_rms(&r.heldout_models[0], &truth.curves), truth_rms(&r.heldout_models[1], &truth.curves)],
+                truth_heldout_m: [truth_rms(&r.heldout_detail[0].models, &truth.curves), truth_rms(&r.heldout_detail[1].models, &truth.curves)],
+                noisefree_heldout_m: [r.heldout_detail[0].rms_against(&clean), r.heldout_detail[1].rms_against(&clean)],
                 baseline_diag: [r.baseline.diagnostics.ljung_box_p, r.baseline.diagnostics.independence_p, r.baseline.diagnostics.whitened_rss_per_n],
             })
         })
@@ -105,10 +137,11 @@ pub fn scenario(base: &SynthConfig, effect: Option<&str>, seeds: std::ops::Range
         Some(e) => s.accepted.first() == Some(&e.name()) || (e.is_measurement() && s.accepted.is_empty() && s.ambiguous.contains(&e.name())),
         None => false,
     };
-    let mut red: Vec<f64> = outcomes.iter().filter(|s| is_identified(s)).map(|s| 1.0 - s.heldout_after_m / s.heldout_before_m).collect();
-    red.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
-    let mut tred: Vec<f64> = outcomes.iter().filter(|s| is_identified(s)).map(|s| 1.0 - s.truth_heldout_m[1] / s.truth_heldout_m[0]).collect();
-    tred.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+    let median_reduction = |f: &dyn Fn(&SeedOutcome) -> [f64; 2]| {
+        let mut v: Vec<f64> = outcomes.iter().filter(|s| is_identified(s)).map(|s| 1.0 - f(s)[1] / f(s)[0]).collect();
+        v.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+        v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+    };
     let count = |f: &dyn Fn(&SeedOutcome) -> bool| outcomes.iter().filter(|s| f(s)).count();
     Ok(Scenario {
         effect: name,
@@ -116,13 +149,15 @@ pub fn scenario(base: &SynthConfig, effect: Option<&str>, seeds: std::ops::Range
         any_accepted: count(&|s| !s.accepted.is_empty() || !s.ambiguous.is_empty()),
         identified: count(&|s| is_identified(s)),
         identified_heldout_halved: count(&|s| is_identified(s) && s.heldout_after_m <= 0.5 * s.heldout_before_m),
-        median_heldout_reduction: red.get(red.len() / 2).copied().unwrap_or(f64::NAN),
+        median_heldout_reduction: median_reduction(&|s| [s.heldout_before_m, s.heldout_after_m]),
         unexplained_or_ambiguous: count(&|s| s.verdict == "unexplained" || s.verdict == "ambiguous"),
         accepted_raising_heldout: count(&|s| !s.accepted.is_empty() && s.heldout_after_m > s.heldout_before_m),
         confident_raising_heldout: count(&|s| s.verdict == "explained" && s.heldout_after_m > s.heldout_before_m),
         verdict_clean: count(&|s| s.verdict == "clean"),
         identified_truth_halved: count(&|s| is_identified(s) && s.truth_heldout_m[1] <= 0.5 * s.truth_heldout_m[0]),
-        median_truth_reduction: tred.get(tred.len() / 2).copied().unwrap_or(f64::NAN),
+        median_truth_reduction: median_reduction(&|s| s.truth_heldout_m),
+        identified_noisefree_halved: count(&|s| is_identified(s) && s.noisefree_heldout_m[1] <= 0.5 * s.noisefree_heldout_m[0]),
+        median_noisefree_reduction: median_reduction(&|s| s.noisefree_heldout_m),
         outcomes,
     })
 }

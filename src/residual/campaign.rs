@@ -48,7 +48,8 @@ pub struct Prepared {
     pub m_early: usize,
 }
 
-fn cumtrapz(t: &[f64], y: &[f64]) -> Vec<f64> {
+/// Cumulative trapezoid integral of `y(t)` from 0.
+pub(crate) fn cumtrapz(t: &[f64], y: &[f64]) -> Vec<f64> {
     let mut out = Vec::with_capacity(y.len());
     let mut acc = 0.0;
     out.push(0.0);
@@ -446,6 +447,35 @@ pub struct HeldOut {
     /// The model that predicted each held-out test (fitted without it, or on the early part).
     #[serde(skip)]
     pub models: Vec<AugmentedModel>,
+    /// The spec that was held out.
+    #[serde(skip)]
+    pub spec: Option<Spec>,
+    /// Per held-out test: the LM parameters that predicted it and its measurement coefficients
+    /// `(value, standard error)` fitted on its early rows (empty without measurement effects).
+    #[serde(skip)]
+    pub fits: Vec<(Vec<f64>, Vec<(f64, f64)>)>,
+}
+
+impl HeldOut {
+    /// Pooled RMS [m] of the held-out predictions against other records of the same tests (same
+    /// times, e.g. the noise-free measured record of a synthetic campaign): `model(p_i)` driven by
+    /// `records[i].a` plus the held-out measurement coefficients times `records[i]`'s regressors,
+    /// minus `records[i].d`. The late part only for a single test, as in [`heldout`].
+    pub fn rms_against(&self, records: &[Prepared]) -> f64 {
+        let Some(spec) = &self.spec else { return f64::NAN };
+        let (mut ss, mut n) = (0.0, 0usize);
+        for (rec, (p, coefs)) in records.iter().zip(&self.fits) {
+            let r = plain_residual(rec, spec, p, coefs);
+            let t_split = if records.len() == 1 { rec.grid.get(rec.m_early.max(1) - 1).map_or(0.0, |&g| rec.t[g]) } else { f64::NEG_INFINITY };
+            for (x, &t) in r.iter().zip(&rec.t) {
+                if t > t_split {
+                    ss += x * x;
+                    n += 1;
+                }
+            }
+        }
+        (ss / n.max(1) as f64).sqrt()
+    }
 }
 
 /// Held-out error of `spec` (fitted at `fit_p` on every test): leave one test out (campaigns), with the
@@ -453,7 +483,8 @@ pub struct HeldOut {
 /// single test.
 pub fn heldout(tests: &[Prepared], spec: &Spec, fit_p: &[f64], dmax: f64, w1: f64) -> HeldOut {
     let meas = spec.measurement();
-    let eval = |test: &Prepared, p: &[f64], only_late: bool| -> (f64, usize, f64, AugmentedModel) {
+    type Part = (f64, usize, f64, AugmentedModel, Vec<f64>, Vec<(f64, f64)>);
+    let eval = |test: &Prepared, p: &[f64], only_late: bool| -> Part {
         let coefs = if meas.is_empty() {
             vec![]
         } else {
@@ -471,9 +502,9 @@ pub fn heldout(tests: &[Prepared], spec: &Spec, fit_p: &[f64], dmax: f64, w1: f6
             n += 1;
             pk = pk.max(x.abs());
         }
-        (ss, n, pk, spec.model(p))
+        (ss, n, pk, spec.model(p), p.to_vec(), coefs)
     };
-    let parts: Vec<(f64, usize, f64, AugmentedModel)> = if tests.len() == 1 {
+    let parts: Vec<Part> = if tests.len() == 1 {
         let u = [Use { test: &tests[0], rows: tests[0].m_early }];
         let f = fit_spec_with(&u, spec, &[fit_p.to_vec()], dmax, w1, 40, 0);
         vec![eval(&tests[0], &f.p, true)]
@@ -489,5 +520,11 @@ pub fn heldout(tests: &[Prepared], spec: &Spec, fit_p: &[f64], dmax: f64, w1: f6
     };
     let ss: f64 = parts.iter().map(|x| x.0).sum();
     let n: usize = parts.iter().map(|x| x.1).sum();
-    HeldOut { rms_m: (ss / n.max(1) as f64).sqrt(), peak_m: parts.iter().fold(0.0, |a, x| a.max(x.2)), models: parts.iter().map(|x| x.3).collect() }
+    HeldOut {
+        rms_m: (ss / n.max(1) as f64).sqrt(),
+        peak_m: parts.iter().fold(0.0, |a, x| a.max(x.2)),
+        models: parts.iter().map(|x| x.3).collect(),
+        spec: Some(spec.clone()),
+        fits: parts.into_iter().map(|x| (x.4, x.5)).collect(),
+    }
 }

@@ -168,9 +168,10 @@ pub struct LoopReport {
     pub model: ModelKind,
     /// Notes.
     pub notes: Vec<String>,
-    /// Models that predicted each held-out test: baseline, final (for truth comparisons).
+    /// What predicted each held-out test, baseline and final (models, parameters, measurement
+    /// coefficients; for comparisons with the truth of a synthetic campaign).
     #[serde(skip)]
-    pub heldout_models: [Vec<AugmentedModel>; 2],
+    pub heldout_detail: [HeldOut; 2],
     /// Plot data: per test `(t, baseline residual, final residual)` on the grid [s, m, m].
     #[serde(skip)]
     pub residual_curves: Vec<(String, Vec<f64>, Vec<f64>, Vec<f64>)>,
@@ -445,7 +446,7 @@ pub fn run_loop(mut tests: Vec<Prepared>, mass_kg: f64, o: &LoopOptions) -> Resu
         model: o.kind,
         notes,
         residual_curves,
-        heldout_models: [base_ho.models.clone(), current_ho.models.clone()],
+        heldout_detail: [base_ho, current_ho],
     })
 }
 

@@ -12,6 +12,7 @@ pub mod loop_;
 pub mod noise;
 pub mod report;
 pub mod synth;
+pub mod tower;
 
 pub use effects::Effect;
 pub use campaign::SeatKernel;

@@ -1,0 +1,844 @@
+//! The loop on the seed paper's tower tests (issue 4, acceptance 5): the paper prints no curves, only
+//! Table 1's statistics of each test (times and C.G. displacements of the first and second turns, and
+//! the pulse statistics). So the data of this loop are the four turn features of each Table 1 row, the
+//! seat pulses are the reconstruction of [`crate::paper::pulse`], and the declared model is the
+//! bilinear model with Table 2's dummy parameters (the row's Table 2 group; `unknown_group` for rows
+//! not in Table 2).
+//!
+//! Steps, mirroring the curve loop ([`super::loop_`]) at the level of features:
+//! 1. **Baseline**: predict every row's features (turns of [`crate::paper::turns`], refined to sub-sample
+//!    by a parabola through the three samples at the minimum); residual `model - Table 1`.
+//! 2. **Noise model**: one scale per feature kind from the baseline residuals, `1.4826 MAD` around
+//!    their median (the test-to-test scatter of the miss; the systematic part, the median, is what an
+//!    effect must explain), floored at Table 1's printed resolution (1 ms, 0.01 in) / sqrt(12). Held
+//!    fixed for every candidate, like the GLS noise model of the curve loop.
+//! 3. **Where it misses**: per feature, the mean residual and its `t = mean / (s / sqrt(n))`; per row,
+//!    the features beyond 3 scales.
+//! 4. **Candidates**: each library effect added to the current model and refit (bounded LM on the
+//!    weighted feature residuals, the effect's multi-starts; the declared parameters stay at Table 2):
+//!    physical effects share their parameters over the rows, measurement effects have one coefficient
+//!    per row. Also reported, not a candidate: the declared parameters refit (shared factors on k1,
+//!    k2, Dbot, zeta), which says whether the bilinear form with other numbers would do.
+//! 5. **Gates** ([`super::gates::first_failed`]): `Delta chi2 = chi2_0 - chi2_1` against chi2(q) at
+//!    `alpha / K`; `Delta BIC = -Delta chi2 + q ln n < -10`; Wald |t| > 3 on a physical amplitude;
+//!    held-out displacement RMS must fall: leave one row out for shared parameters; for a model with
+//!    per-row coefficients, each held-out row's coefficients are fitted on its first turn and its
+//!    second-turn displacement is the held-out datum (before and after on the same features).
+//! 6. **Ambiguity** and **verdict** as in the curve loop; the final check asks whether a systematic
+//!    miss remains: per feature, the mean residual against its own row-to-row scatter (Student t,
+//!    Bonferroni over the 4 features, alpha = 0.01; `unexplained` when it fails). The weighted chi2
+//!    against chi2(n - p) is reported beside it, not used: its noise scales come from 9 rows.
+
+use nalgebra::DMatrix;
+use statrs::distribution::{ContinuousCDF, StudentsT};
+use serde::Serialize;
+
+use super::augmented::{AugmentedModel, PhysParams};
+use super::campaign::cumtrapz;
+use super::diagnose::chi2_sf;
+use super::effects::Effect;
+use super::gates::{first_failed, GateConfig, Significance, AMBIGUITY_COSINE};
+use crate::fit::lm::{jacobian, minimize, LmOptions, Problem};
+use crate::lumped::{LumpedModel, Spring};
+use crate::paper::data::{table1, table2};
+use crate::paper::turns::turns;
+use crate::units::INCH;
+use crate::{Error, Result};
+
+/// Feature names (JSON vocabulary), SI: times [s], C.G. displacements [m] (negative toward the pan).
+pub const FEATURES: [&str; 4] = ["t_first_s", "d_first_m", "t_second_s", "d_second_m"];
+/// Printed resolution of Table 1 per feature (1 ms, 0.01 in).
+const RESOLUTION: [f64; 4] = [1e-3, 0.01 * INCH, 1e-3, 0.01 * INCH];
+
+/// Options of the tower loop.
+#[derive(Debug, Clone, Serialize)]
+pub struct TowerOptions {
+    /// Simulation sample rate [Hz].
+    pub rate_hz: f64,
+    /// Simulated record length after the trigger [s].
+    pub t_end_s: f64,
+    /// Table 2 group (`145lb` or `212lb`) of the rows Table 2 does not name.
+    pub unknown_group: String,
+    /// Gate settings.
+    pub gates: GateConfig,
+    /// At most this many accepted effects.
+    pub k_max: usize,
+    /// Candidate library.
+    pub library: Vec<Effect>,
+}
+
+impl Default for TowerOptions {
+    fn default() -> Self {
+        TowerOptions { rate_hz: 2000.0, t_end_s: 0.4, unknown_group: "145lb".into(), gates: GateConfig::default(), k_max: 3, library: Effect::ALL.to_vec() }
+    }
+}
+
+/// One Table 1 row prepared for the loop.
+#[derive(Debug, Clone)]
+pub struct TowerRow {
+    /// Test number.
+    pub test: String,
+    /// Table 2 group whose parameters are the declared model.
+    pub group: String,
+    /// Declared model (Table 2 bilinear set of the group).
+    pub model: LumpedModel,
+    /// Times [s] from the trigger.
+    pub t: Vec<f64>,
+    /// Reconstructed seat acceleration [m/s^2], positive up.
+    pub a: Vec<f64>,
+    /// Table 1 features (order of [`FEATURES`]).
+    pub obs: [f64; 4],
+    /// Seat velocity `int A` [m/s] and displacement `int int A` [m] (measurement regressors).
+    vs: Vec<f64>,
+    xs: Vec<f64>,
+}
+
+/// Build the rows: Table 1, the reconstructed pulses, and the Table 2 bilinear sets.
+pub fn rows(o: &TowerOptions) -> Result<Vec<TowerRow>> {
+    rows_with_onset(o, crate::paper::pulse::ONSET_G_PER_S)
+}
+
+/// [`rows`] with the pulses' catapult onset rate `onset_g_per_s` [g/s].
+pub fn rows_with_onset(o: &TowerOptions, onset_g_per_s: f64) -> Result<Vec<TowerRow>> {
+    if !(o.rate_hz >= 500.0) || !(o.t_end_s > 0.2) {
+        return Err(Error::invalid("tower-loop", "--rate-hz / record", format!("need rate >= 500 Hz and a record > 0.2 s, got {} Hz, {} s", o.rate_hz, o.t_end_s)));
+    }
+    let sets = table2()?;
+    let group_model = |g: &str| -> Result<LumpedModel> {
+        let id = format!("tower-{g}");
+        sets.iter().find(|c| c.id == id).map(|c| c.bilinear).ok_or_else(|| Error::invalid("tower-loop", "--unknown-group", format!("no Table 2 tower set `{g}` (use 145lb or 212lb)")))
+    };
+    table1()?
+        .iter()
+        .map(|r| {
+            let group = if r.group.is_empty() { o.unknown_group.clone() } else { r.group.clone() };
+            let (t, a) = r.stats.pulse_with_onset(&format!("Table 1 test {}", r.test), onset_g_per_s)?.sample(1.0 / o.rate_hz, o.t_end_s);
+            let vs = cumtrapz(&t, &a);
+            let xs = cumtrapz(&t, &vs);
+            Ok(TowerRow { test: r.test.clone(), model: group_model(&group)?, group, t, a, obs: [r.t_first_s, r.d_first_m, r.t_second_s, r.d_second_m], vs, xs })
+        })
+        .collect()
+}
+
+/// A model of the tower loop: declared model (optionally with shared factors on its parameters) plus
+/// effects. Parameter vector: `[factors k1, k2, Dbot, zeta]` (when `refit_declared`), the physical
+/// effects' parameters in library order, then one coefficient per row for each measurement effect.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TowerSpec {
+    /// Effects in the model, library order.
+    pub effects: Vec<Effect>,
+    /// Refit the declared parameters (shared multiplicative factors).
+    pub refit_declared: bool,
+}
+
+impl TowerSpec {
+    fn physical(&self) -> Vec<Effect> {
+        self.effects.iter().copied().filter(|e| !e.is_measurement()).collect()
+    }
+    fn measurement(&self) -> Vec<Effect> {
+        self.effects.iter().copied().filter(|e| e.is_measurement()).collect()
+    }
+    fn n_shared(&self) -> usize {
+        4 * self.refit_declared as usize + self.physical().iter().map(|e| e.param_names().len()).sum::<usize>()
+    }
+    /// Number of parameters for `n_rows` rows.
+    pub fn n_params(&self, n_rows: usize) -> usize {
+        self.n_shared() + self.measurement().len() * n_rows
+    }
+    /// Bounds, scales and a start (shared part from `shared_start`, coefficients 0).
+    fn bounds(&self, n_rows: usize, w1: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let (mut lo, mut hi, mut sc) = (vec![], vec![], vec![]);
+        if self.refit_declared {
+            lo.extend([0.2; 4]);
+            hi.extend([5.0; 4]);
+            sc.extend([0.1; 4]);
+        }
+        for e in self.physical() {
+            for ((l, h), s) in e.bounds(w1).into_iter().zip(e.scales(w1)) {
+                lo.push(l);
+                hi.push(h);
+                sc.push(s);
+            }
+        }
+        for e in self.measurement() {
+            let (b, s) = coef_bound(e);
+            for _ in 0..n_rows {
+                lo.push(-b);
+                hi.push(b);
+                sc.push(s);
+            }
+        }
+        (lo, hi, sc)
+    }
+    /// The model of row `row` (index `i` of `n_rows`) at `p`, and its measurement coefficients.
+    pub fn model_of(&self, row: &TowerRow, i: usize, n_rows: usize, p: &[f64]) -> (AugmentedModel, Vec<(Effect, f64)>) {
+        let mut base = row.model;
+        let mut k = 0;
+        if self.refit_declared {
+            if let Spring::Bilinear { k1, k2, dbot } = base.spring {
+                base.spring = Spring::Bilinear { k1: k1 * p[0], k2: k2 * p[1], dbot: dbot * p[2] };
+            }
+            base.damping_ratio *= p[3];
+            k = 4;
+        }
+        let mut phys = PhysParams::default();
+        for e in self.physical() {
+            let m = e.param_names().len();
+            phys.set(e, &p[k..k + m]);
+            k += m;
+        }
+        let coefs = self.measurement().into_iter().enumerate().map(|(j, e)| (e, p[k + j * n_rows + i])).collect();
+        (AugmentedModel { base, phys }, coefs)
+    }
+}
+
+/// Bound and scale of a measurement coefficient (SI): bias 5 g, drift 100 g/s, delay 50 ms, gain 50 %.
+fn coef_bound(e: Effect) -> (f64, f64) {
+    match e {
+        Effect::AccelBias => (50.0, 1.0),
+        Effect::BiasDrift => (1000.0, 10.0),
+        Effect::TimeOffset => (0.05, 1e-3),
+        _ => (0.5, 0.01),
+    }
+}
+
+/// The predicted curve `cg_disp` [m] of a row: the model's response plus its measurement terms.
+pub fn curve(row: &TowerRow, model: &AugmentedModel, coefs: &[(Effect, f64)]) -> Vec<f64> {
+    let mut d = vec![0.0; row.t.len()];
+    model.simulate_into(&row.t, &row.a, &mut d, None);
+    let n = d.len();
+    let base = d.clone();
+    for &(e, c) in coefs {
+        for i in 0..n {
+            let t = row.t[i];
+            let phi = match e {
+                Effect::AccelBias => t * t / 2.0,
+                Effect::BiasDrift => t * t * t / 6.0,
+                Effect::TimeOffset => {
+                    let (lo, hi) = (i.saturating_sub(1), (i + 1).min(n - 1));
+                    row.vs[i] + (base[hi] - base[lo]) / (row.t[hi] - row.t[lo])
+                }
+                _ => row.xs[i] + base[i],
+            };
+            d[i] += c * phi;
+        }
+    }
+    d
+}
+
+/// Turn features of a curve (order of [`FEATURES`]), refined by a parabola through the three samples
+/// at each minimum. No first turn: the deepest point; no second turn: the first turn.
+pub fn features(t: &[f64], d: &[f64]) -> [f64; 4] {
+    let (first, second) = turns(t, d);
+    let index = |ts: f64| t.partition_point(|&x| x < ts).min(t.len() - 1);
+    let deepest = (0..d.len()).min_by(|&a, &b| d[a].partial_cmp(&d[b]).unwrap_or(std::cmp::Ordering::Equal)).unwrap_or(0);
+    let i1 = first.map_or(deepest, |x| index(x.t_s));
+    let i2 = second.map_or(i1, |x| index(x.t_s));
+    let refine = |i: usize| -> (f64, f64) {
+        if i == 0 || i + 1 >= d.len() {
+            return (t[i], d[i]);
+        }
+        let (a, b, c) = (d[i - 1], d[i], d[i + 1]);
+        let den = a - 2.0 * b + c;
+        if den <= 0.0 {
+            return (t[i], b);
+        }
+        let delta = (0.5 * (a - c) / den).clamp(-1.0, 1.0);
+        (t[i] + delta * (t[i + 1] - t[i]), b - 0.25 * (a - c) * delta)
+    };
+    let (t1, d1) = refine(i1);
+    let (t2, d2) = refine(i2);
+    [t1, d1, t2, d2]
+}
+
+/// Weighted feature residuals of a spec over the rows `use_rows`, each with a mask of its features.
+struct FeatureProblem<'a> {
+    rows: &'a [TowerRow],
+    spec: &'a TowerSpec,
+    sigma: [f64; 4],
+    uses: Vec<(usize, [bool; 4])>,
+    /// Parameter vector the free parameters are inserted into (`free[j]` = its index).
+    full: Vec<f64>,
+    free: Vec<usize>,
+}
+
+impl FeatureProblem<'_> {
+    fn expand(&self, q: &[f64]) -> Vec<f64> {
+        let mut p = self.full.clone();
+        for (&j, &v) in self.free.iter().zip(q) {
+            p[j] = v;
+        }
+        p
+    }
+}
+
+impl Problem for FeatureProblem<'_> {
+    fn n_params(&self) -> usize {
+        self.free.len()
+    }
+    fn n_residuals(&self) -> usize {
+        self.uses.iter().map(|(_, m)| m.iter().filter(|&&b| b).count()).sum()
+    }
+    fn residuals(&self, q: &[f64], out: &mut [f64]) {
+        let p = self.expand(q);
+        let n_rows = self.rows.len();
+        let mut k = 0;
+        for &(i, mask) in &self.uses {
+            let row = &self.rows[i];
+            let (m, c) = self.spec.model_of(row, i, n_rows, &p);
+            let f = features(&row.t, &curve(row, &m, &c));
+            for j in 0..4 {
+                if mask[j] {
+                    out[k] = (f[j] - row.obs[j]) / self.sigma[j];
+                    k += 1;
+                }
+            }
+        }
+    }
+}
+
+/// A fitted tower spec.
+#[derive(Debug, Clone, Serialize)]
+pub struct TowerFit {
+    /// The spec.
+    pub spec: TowerSpec,
+    /// Parameters (layout of [`TowerSpec`]).
+    pub p: Vec<f64>,
+    /// Weighted chi2 over all rows and features.
+    pub chi2: f64,
+}
+
+/// Fit the free parameters `free` of `spec` on `uses`, from each of `starts` (full vectors; several
+/// starts get 8 LM iterations each, the best is refined).
+fn fit_free(rows: &[TowerRow], spec: &TowerSpec, sigma: [f64; 4], uses: Vec<(usize, [bool; 4])>, starts: &[Vec<f64>], free: Vec<usize>, w1: f64) -> (Vec<f64>, f64) {
+    let (lo, hi, sc) = spec.bounds(rows.len(), w1);
+    let sel = |v: &[f64]| free.iter().map(|&j| v[j]).collect::<Vec<f64>>();
+    let (flo, fhi, fsc) = (sel(&lo), sel(&hi), sel(&sc));
+    let opts = |n| LmOptions { max_iters: n, ftol: 1e-10, xtol: 1e-8 };
+    let mut best: Option<(Vec<f64>, f64)> = None;
+    for s in starts {
+        let prob = FeatureProblem { rows, spec, sigma, uses: uses.clone(), full: s.clone(), free: free.clone() };
+        let r = minimize(&prob, &sel(s), &flo, &fhi, &fsc, &opts(if starts.len() > 1 { 8 } else { 60 }));
+        if best.as_ref().map_or(true, |b| r.sse < b.1) {
+            best = Some((prob.expand(&r.p), r.sse));
+        }
+    }
+    let (p, sse) = best.expect("at least one start");
+    if starts.len() == 1 || free.is_empty() {
+        return (p, sse);
+    }
+    let q0 = sel(&p);
+    let prob = FeatureProblem { rows, spec, sigma, uses, full: p.clone(), free };
+    let r = minimize(&prob, &q0, &flo, &fhi, &fsc, &opts(60));
+    if r.sse < sse {
+        (prob.expand(&r.p), r.sse)
+    } else {
+        (p, sse)
+    }
+}
+
+fn all_uses(n: usize) -> Vec<(usize, [bool; 4])> {
+    (0..n).map(|i| (i, [true; 4])).collect()
+}
+
+/// Starting vectors of `spec` from the current fit `cur` (its shared values kept, the new effect's
+/// multi-starts inserted, coefficients from `cur` or 0).
+fn starts_for(spec: &TowerSpec, cur: &TowerFit, n_rows: usize, w1: f64) -> Vec<Vec<f64>> {
+    let new: Vec<Effect> = spec.effects.iter().copied().filter(|e| !cur.spec.effects.contains(e)).collect();
+    let new_starts: Vec<Vec<f64>> = match new.first() {
+        Some(e) if !e.is_measurement() => e.starts(w1),
+        _ => vec![vec![]],
+    };
+    new_starts
+        .iter()
+        .map(|ns| {
+            let mut p = Vec::with_capacity(spec.n_params(n_rows));
+            if spec.refit_declared {
+                p.extend(if cur.spec.refit_declared { cur.p[..4].to_vec() } else { vec![1.0; 4] });
+            }
+            let mut kc = 4 * cur.spec.refit_declared as usize;
+            let cur_phys = cur.spec.physical();
+            for e in spec.physical() {
+                let m = e.param_names().len();
+                if let Some(pos) = cur_phys.iter().position(|x| *x == e) {
+                    let off = kc + cur_phys[..pos].iter().map(|x| x.param_names().len()).sum::<usize>();
+                    p.extend_from_slice(&cur.p[off..off + m]);
+                } else {
+                    p.extend_from_slice(ns);
+                }
+            }
+            kc += cur.spec.physical().iter().map(|x| x.param_names().len()).sum::<usize>();
+            let cur_meas = cur.spec.measurement();
+            for e in spec.measurement() {
+                match cur_meas.iter().position(|x| *x == e) {
+                    Some(pos) => p.extend_from_slice(&cur.p[kc + pos * n_rows..kc + (pos + 1) * n_rows]),
+                    None => p.extend(std::iter::repeat(0.0).take(n_rows)),
+                }
+            }
+            p
+        })
+        .collect()
+}
+
+fn fit_spec(rows: &[TowerRow], spec: &TowerSpec, sigma: [f64; 4], cur: &TowerFit, w1: f64) -> TowerFit {
+    let n = rows.len();
+    let starts = starts_for(spec, cur, n, w1);
+    let free: Vec<usize> = (0..spec.n_params(n)).collect();
+    let (p, chi2) = fit_free(rows, spec, sigma, all_uses(n), &starts, free, w1);
+    TowerFit { spec: spec.clone(), p, chi2 }
+}
+
+/// Weighted residuals (all rows and features) of a fit.
+fn weighted_residuals(rows: &[TowerRow], fit: &TowerFit, sigma: [f64; 4]) -> Vec<f64> {
+    let prob = FeatureProblem { rows, spec: &fit.spec, sigma, uses: all_uses(rows.len()), full: fit.p.clone(), free: vec![] };
+    let mut r = vec![0.0; prob.n_residuals()];
+    prob.residuals(&[], &mut r);
+    r
+}
+
+/// Predicted features of every row.
+pub fn predictions(rows: &[TowerRow], fit: &TowerFit) -> Vec<[f64; 4]> {
+    rows.iter().enumerate().map(|(i, r)| {
+        let (m, c) = fit.spec.model_of(r, i, rows.len(), &fit.p);
+        features(&r.t, &curve(r, &m, &c))
+    }).collect()
+}
+
+/// Held-out errors of a fit: RMS of the held-out displacement features [m] and times [s].
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct TowerHeldOut {
+    /// RMS of the held-out displacement features [m].
+    pub disp_rms_m: f64,
+    /// RMS of the held-out time features [s].
+    pub time_rms_s: f64,
+}
+
+/// Held-out errors: leave one row out (shared parameters refit on the others, 20 LM iterations from
+/// the full fit); with per-row coefficients in `fit` or `second_only`, the held-out row's coefficients
+/// are fitted on its first turn and only its second turn is scored.
+fn heldout(rows: &[TowerRow], fit: &TowerFit, sigma: [f64; 4], second_only: bool, w1: f64) -> TowerHeldOut {
+    let n = rows.len();
+    let ns = fit.spec.n_shared();
+    let nm = fit.spec.measurement().len();
+    let (mut sd, mut nd, mut st, mut nt) = (0.0, 0usize, 0.0, 0usize);
+    for i in 0..n {
+        let others: Vec<(usize, [bool; 4])> = (0..n).filter(|&j| j != i).map(|j| (j, [true; 4])).collect();
+        // shared parameters and the other rows' coefficients, without row i
+        let free: Vec<usize> = (0..fit.p.len()).filter(|&j| j < ns || (j - ns) % n != i).collect();
+        // (with no shared parameter the other rows' coefficients cannot affect row i)
+        let (mut p, _) = if free.is_empty() || ns == 0 { (fit.p.clone(), 0.0) } else { fit_free(rows, &fit.spec, sigma, others, &[fit.p.clone()], free, w1) };
+        if nm > 0 {
+            let own: Vec<usize> = (0..nm).map(|k| ns + k * n + i).collect();
+            for &j in &own {
+                p[j] = 0.0;
+            }
+            p = fit_free(rows, &fit.spec, sigma, vec![(i, [true, true, false, false])], &[p], own, w1).0;
+        }
+        let (m, c) = fit.spec.model_of(&rows[i], i, n, &p);
+        let f = features(&rows[i].t, &curve(&rows[i], &m, &c));
+        for j in 0..4 {
+            if (second_only || nm > 0) && j < 2 {
+                continue;
+            }
+            let e = f[j] - rows[i].obs[j];
+            if j % 2 == 1 {
+                sd += e * e;
+                nd += 1;
+            } else {
+                st += e * e;
+                nt += 1;
+            }
+        }
+    }
+    TowerHeldOut { disp_rms_m: (sd / nd.max(1) as f64).sqrt(), time_rms_s: (st / nt.max(1) as f64).sqrt() }
+}
+
+/// One candidate evaluation.
+#[derive(Debug, Clone, Serialize)]
+pub struct TowerCandidate {
+    /// Effect name.
+    pub effect: &'static str,
+    /// Round (1-based).
+    pub round: usize,
+    /// Significance numbers (the LR is `Delta chi2`).
+    pub significance: Significance,
+    /// Wald |t| of the physical amplitude.
+    pub wald_t: Option<f64>,
+    /// Held-out displacement RMS before / after [m] (on the same held-out features).
+    pub heldout_m: Option<(f64, f64)>,
+    /// Parameters of the refit (shared physical parameters; per-row coefficients for measurement effects).
+    pub params: Vec<f64>,
+    /// First failed gate (`None`: passed).
+    pub failed_gate: Option<&'static str>,
+}
+
+/// Where the baseline misses: one feature.
+#[derive(Debug, Clone, Serialize)]
+pub struct FeatureMiss {
+    /// Feature name.
+    pub feature: &'static str,
+    /// Mean residual `model - Table 1` (SI).
+    pub mean: f64,
+    /// Mean over its standard error.
+    pub t: f64,
+    /// Noise scale of the feature (SI).
+    pub sigma: f64,
+    /// Rows whose residual exceeds 3 noise scales from the median.
+    pub outlier_rows: Vec<String>,
+}
+
+/// Per-row features.
+#[derive(Debug, Clone, Serialize)]
+pub struct TowerRowReport {
+    /// Test number.
+    pub test: String,
+    /// Table 2 group of the declared model.
+    pub group: String,
+    /// Table 1 features.
+    pub table1: [f64; 4],
+    /// Baseline prediction.
+    pub baseline: [f64; 4],
+    /// Final prediction.
+    #[serde(rename = "final")]
+    pub final_: [f64; 4],
+}
+
+/// Error summary of a model over the rows.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct TowerErrors {
+    /// RMS of the displacement features [m].
+    pub disp_rms_m: f64,
+    /// RMS of the time features [s].
+    pub time_rms_s: f64,
+    /// Weighted chi2.
+    pub chi2: f64,
+    /// p-value of chi2 against chi2(n - p) (with noise scales estimated from 9 rows, indicative only).
+    pub chi2_p: f64,
+    /// Systematic-miss check: per feature, Student t (n - 1) of the mean residual against its own
+    /// scatter; the smallest two-sided p-value times 4 (Bonferroni), capped at 1. Below 0.01: a
+    /// systematic miss remains (the verdict's check; it needs no noise scale).
+    pub systematic_p: f64,
+}
+
+/// The tower-loop report.
+#[derive(Debug, Clone, Serialize)]
+pub struct TowerReport {
+    /// `clean`, `explained`, `ambiguous` or `unexplained`.
+    pub verdict: &'static str,
+    /// Accepted effects in order.
+    pub accepted: Vec<&'static str>,
+    /// Ambiguous pair, when the loop stopped on one.
+    pub ambiguous: Vec<&'static str>,
+    /// Noise scale per feature (SI).
+    pub sigma: [f64; 4],
+    /// Where the baseline misses.
+    pub misses: Vec<FeatureMiss>,
+    /// Baseline errors.
+    pub baseline: TowerErrors,
+    /// Final errors.
+    #[serde(rename = "final")]
+    pub final_: TowerErrors,
+    /// Held-out displacement RMS before / after [m] (scored on the final model's held-out features).
+    pub heldout: TowerHeldOut2,
+    /// Final fit.
+    pub final_fit: TowerFit,
+    /// Reference: the declared parameters refit on Table 1 (shared factors on k1, k2, Dbot, zeta),
+    /// no effect; its errors and factors.
+    pub declared_refit: (TowerErrors, Vec<f64>),
+    /// Reference outside the library: the pulse reconstruction's catapult onset rate refit.
+    pub onset_reference: OnsetReference,
+    /// Every candidate evaluation.
+    pub candidates: Vec<TowerCandidate>,
+    /// Per-row features.
+    pub rows: Vec<TowerRowReport>,
+    /// Options.
+    pub options: TowerOptions,
+    /// Notes.
+    pub notes: Vec<String>,
+}
+
+/// Held-out summary.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct TowerHeldOut2 {
+    /// Baseline held-out displacement RMS [m].
+    pub before_m: f64,
+    /// Final held-out displacement RMS [m].
+    pub after_m: f64,
+    /// Baseline held-out time RMS [s].
+    pub before_time_s: f64,
+    /// Final held-out time RMS [s].
+    pub after_time_s: f64,
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+    let n = v.len();
+    if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
+}
+
+fn errors(rows: &[TowerRow], fit: &TowerFit, sigma: [f64; 4]) -> TowerErrors {
+    let pred = predictions(rows, fit);
+    let (mut sd, mut st) = (0.0, 0.0);
+    for (r, f) in rows.iter().zip(&pred) {
+        sd += (f[1] - r.obs[1]).powi(2) + (f[3] - r.obs[3]).powi(2);
+        st += (f[0] - r.obs[0]).powi(2) + (f[2] - r.obs[2]).powi(2);
+    }
+    let n = 4 * rows.len();
+    let dof = n.saturating_sub(fit.p.len()).max(1);
+    let chi2: f64 = weighted_residuals(rows, fit, sigma).iter().map(|x| x * x).sum();
+    let nr = rows.len() as f64;
+    let student = StudentsT::new(0.0, 1.0, nr - 1.0).ok();
+    let systematic_p = (0..4)
+        .map(|j| {
+            let r: Vec<f64> = rows.iter().zip(&pred).map(|(row, f)| f[j] - row.obs[j]).collect();
+            let mean = r.iter().sum::<f64>() / nr;
+            let sd = (r.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (nr - 1.0)).sqrt();
+            let t = mean / (sd / nr.sqrt()).max(1e-300);
+            student.as_ref().map_or(f64::NAN, |d| 2.0 * d.sf(t.abs()))
+        })
+        .fold(1.0f64, f64::min);
+    TowerErrors {
+        disp_rms_m: (sd / (2 * rows.len()) as f64).sqrt(),
+        time_rms_s: (st / (2 * rows.len()) as f64).sqrt(),
+        chi2,
+        chi2_p: chi2_sf(chi2, dof as f64),
+        systematic_p: (4.0 * systematic_p).min(1.0),
+    }
+}
+
+/// Run the tower loop on `rows`.
+pub fn run_tower_loop(rows: &[TowerRow], o: &TowerOptions) -> Result<TowerReport> {
+    let n = rows.len();
+    if n < 3 {
+        return Err(Error::invalid("tower-loop", "rows", format!("need at least 3 Table 1 rows, got {n}")));
+    }
+    let w1 = rows[0].model.omega1();
+    let base_spec = TowerSpec { effects: vec![], refit_declared: false };
+    let baseline = TowerFit { spec: base_spec.clone(), p: vec![], chi2: f64::NAN };
+    let pred0 = predictions(rows, &baseline);
+    // noise model: robust scatter of the baseline miss per feature
+    let mut sigma = [0.0; 4];
+    let mut misses = Vec::new();
+    for j in 0..4 {
+        let mut r: Vec<f64> = rows.iter().zip(&pred0).map(|(row, f)| f[j] - row.obs[j]).collect();
+        let med = median(&mut r.clone());
+        let mut dev: Vec<f64> = r.iter().map(|x| (x - med).abs()).collect();
+        sigma[j] = (1.4826 * median(&mut dev)).max(RESOLUTION[j] / 12f64.sqrt());
+        let mean = r.iter().sum::<f64>() / n as f64;
+        let sd = (r.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt();
+        let outlier_rows = rows.iter().zip(&r).filter(|(_, x)| (**x - med).abs() > 3.0 * sigma[j]).map(|(row, _)| row.test.clone()).collect();
+        r.clear();
+        misses.push(FeatureMiss { feature: FEATURES[j], mean, t: mean / (sd / (n as f64).sqrt()).max(1e-300), sigma: sigma[j], outlier_rows });
+    }
+    let baseline = TowerFit { chi2: weighted_residuals(rows, &baseline, sigma).iter().map(|x| x * x).sum(), ..baseline };
+    let nres = 4 * n;
+    let mut current = baseline.clone();
+    let mut accepted: Vec<Effect> = vec![];
+    let mut ambiguous: Vec<&'static str> = vec![];
+    let mut candidates = Vec::new();
+    let mut notes = vec![
+        "data: Table 1 turn statistics (no curves are printed in the paper); pulses reconstructed from Table 1 (crate::paper::pulse)".to_string(),
+        format!("rows not named in Table 2 use the {} dummy set", o.unknown_group),
+    ];
+    for round in 1..=o.k_max {
+        let cands: Vec<Effect> = o.library.iter().copied().filter(|e| !current.spec.effects.contains(e)).collect();
+        if cands.is_empty() {
+            break;
+        }
+        let k = cands.len();
+        let r0 = weighted_residuals(rows, &current, sigma);
+        let mut passing: Vec<(Effect, TowerFit, f64, Vec<f64>)> = vec![];
+        let evaluated: Vec<(Effect, TowerFit)> = {
+            use rayon::prelude::*;
+            cands
+                .par_iter()
+                .map(|&e| {
+                    let mut effects = current.spec.effects.clone();
+                    effects.push(e);
+                    effects.sort();
+                    let spec = TowerSpec { effects, refit_declared: false };
+                    (e, fit_spec(rows, &spec, sigma, &current, w1))
+                })
+                .collect()
+        };
+        for (e, f) in evaluated {
+            let q = if e.is_measurement() { n } else { e.param_names().len() };
+            let d = current.chi2 - f.chi2;
+            let sig = Significance { lr: d, df: q, p_value: if d > 0.0 { chi2_sf(d, q as f64) } else { 1.0 }, p_threshold: o.gates.alpha / k as f64, delta_bic: -d + q as f64 * (nres as f64).ln() };
+            let wald = (!e.is_measurement() && e != Effect::Separation).then(|| wald_t(rows, &f, e, sigma));
+            let pre = first_failed(&sig, wald, Some((1.0, 0.0)), &o.gates);
+            let (ho, failed) = if pre.is_none() {
+                let second_only = e.is_measurement() || !current.spec.measurement().is_empty();
+                let before = heldout(rows, &current, sigma, second_only, w1).disp_rms_m;
+                let after = heldout(rows, &f, sigma, second_only, w1).disp_rms_m;
+                (Some((before, after)), first_failed(&sig, wald, Some((before, after)), &o.gates))
+            } else {
+                (None, pre)
+            };
+            let params = coefficients(&f, e, n);
+            if failed.is_none() {
+                let r1 = weighted_residuals(rows, &f, sigma);
+                let change: Vec<f64> = r1.iter().zip(&r0).map(|(a, b)| a - b).collect();
+                passing.push((e, f.clone(), sig.delta_bic, change));
+            }
+            candidates.push(TowerCandidate { effect: e.name(), round, significance: sig, wald_t: wald, heldout_m: ho, params, failed_gate: failed });
+        }
+        if passing.is_empty() {
+            break;
+        }
+        passing.sort_by(|a, b| a.2.partial_cmp(&b.2).unwrap_or(std::cmp::Ordering::Equal));
+        let best = &passing[0];
+        let rival = passing[1..].iter().find(|x| x.2 - best.2 < o.gates.ambiguity_dbic && cosine(&x.3, &best.3).abs() > AMBIGUITY_COSINE);
+        current = best.1.clone();
+        if let Some(r) = rival {
+            ambiguous = vec![best.0.name(), r.0.name()];
+            notes.push(format!("round {round}: {} and {} explain the miss equally (Delta BIC within {}); the final numbers include {} provisionally", best.0.name(), r.0.name(), o.gates.ambiguity_dbic, best.0.name()));
+            break;
+        }
+        accepted.push(best.0);
+    }
+    let b_err = errors(rows, &baseline, sigma);
+    let f_err = errors(rows, &current, sigma);
+    let second_only = !current.spec.measurement().is_empty();
+    let hb = heldout(rows, &baseline, sigma, second_only, w1);
+    let ha = heldout(rows, &current, sigma, second_only, w1);
+    if second_only {
+        notes.push("held-out summary scored on the second-turn features (the final model has per-row coefficients, fitted on each held-out row's first turn)".into());
+    }
+    let refit_spec = TowerSpec { effects: vec![], refit_declared: true };
+    let refit = fit_spec(rows, &refit_spec, sigma, &baseline, w1);
+    let refit_err = errors(rows, &refit, sigma);
+    let onset_reference = onset_reference(o, sigma)?;
+    let verdict = if !ambiguous.is_empty() {
+        "ambiguous"
+    } else if accepted.is_empty() {
+        if b_err.systematic_p < 0.01 { "unexplained" } else { "clean" }
+    } else if f_err.systematic_p < 0.01 {
+        "unexplained"
+    } else {
+        "explained"
+    };
+    let pf = predictions(rows, &current);
+    Ok(TowerReport {
+        verdict,
+        accepted: accepted.iter().map(|e| e.name()).collect(),
+        ambiguous,
+        sigma,
+        misses,
+        baseline: b_err,
+        final_: f_err,
+        heldout: TowerHeldOut2 { before_m: hb.disp_rms_m, after_m: ha.disp_rms_m, before_time_s: hb.time_rms_s, after_time_s: ha.time_rms_s },
+        final_fit: current,
+        declared_refit: (refit_err, refit.p),
+        onset_reference,
+        candidates,
+        rows: rows.iter().zip(pred0.iter().zip(&pf)).map(|(r, (b, f))| TowerRowReport { test: r.test.clone(), group: r.group.clone(), table1: r.obs, baseline: *b, final_: *f }).collect(),
+        options: o.clone(),
+        notes,
+    })
+}
+
+/// Reference outside the library: the pulse reconstruction's one free estimate, the catapult onset
+/// rate, refit (declared model at Table 2, no effect): a log grid of onset rates, the best by chi2
+/// under the loop's noise scales; held-out: each row predicted at the onset rate best for the others.
+#[derive(Debug, Clone, Serialize)]
+pub struct OnsetReference {
+    /// Best onset rate [g/s] over all rows.
+    pub onset_g_per_s: f64,
+    /// Errors at that onset rate.
+    pub errors: TowerErrors,
+    /// Held-out displacement RMS [m] (all four features scored; leave one row out).
+    pub heldout_disp_rms_m: f64,
+    /// Per-row chi2 on the grid: `(onset [g/s], chi2 per row)`.
+    pub grid: Vec<(f64, Vec<f64>)>,
+}
+
+/// Scan the catapult onset rate (100 to 3000 g/s, 30 log steps, those with a shape for every row)
+/// with the noise scales `sigma`.
+pub fn onset_reference(o: &TowerOptions, sigma: [f64; 4]) -> Result<OnsetReference> {
+    use rayon::prelude::*;
+    let baseline = |_: &[TowerRow]| TowerFit { spec: TowerSpec { effects: vec![], refit_declared: false }, p: vec![], chi2: f64::NAN };
+    let grid: Vec<(f64, Vec<f64>, Vec<[f64; 4]>)> = (0..30)
+        .into_par_iter()
+        .filter_map(|k| {
+            let onset = 100.0 * 30f64.powf(k as f64 / 29.0);
+            // onset rates for which some row's shape does not exist are skipped
+            let rs = rows_with_onset(o, onset).ok()?;
+            let f = baseline(&rs);
+            let pred = predictions(&rs, &f);
+            let chi: Vec<f64> = rs.iter().zip(&pred).map(|(r, p)| (0..4).map(|j| ((p[j] - r.obs[j]) / sigma[j]).powi(2)).sum()).collect();
+            Some((onset, chi, pred))
+        })
+        .collect();
+    if grid.is_empty() {
+        return Err(Error::invalid("tower-loop", "onset_g_per_s", "no onset rate in 100..3000 g/s gives a pulse shape for every row"));
+    }
+    let total = |g: &(f64, Vec<f64>, Vec<[f64; 4]>), skip: Option<usize>| g.1.iter().enumerate().filter(|(i, _)| Some(*i) != skip).map(|(_, c)| c).sum::<f64>();
+    let argmin = |skip: Option<usize>| (0..grid.len()).min_by(|&a, &b| total(&grid[a], skip).partial_cmp(&total(&grid[b], skip)).unwrap_or(std::cmp::Ordering::Equal)).unwrap_or(0);
+    let best = argmin(None);
+    let rs = rows_with_onset(o, grid[best].0)?;
+    let errors = errors(&rs, &baseline(&rs), sigma);
+    let obs = rows(o)?;
+    let (mut sd, mut nd) = (0.0, 0usize);
+    for (i, r) in obs.iter().enumerate() {
+        let g = &grid[argmin(Some(i))];
+        for j in [1, 3] {
+            sd += (g.2[i][j] - r.obs[j]).powi(2);
+            nd += 1;
+        }
+    }
+    Ok(OnsetReference { onset_g_per_s: grid[best].0, errors, heldout_disp_rms_m: (sd / nd as f64).sqrt(), grid: grid.into_iter().map(|g| (g.0, g.1)).collect() })
+}
+
+/// The refit's parameters of effect `e`: its shared physical parameters, or its per-row coefficients.
+fn coefficients(f: &TowerFit, e: Effect, n: usize) -> Vec<f64> {
+    let mut k = 4 * f.spec.refit_declared as usize;
+    for x in f.spec.physical() {
+        let m = x.param_names().len();
+        if x == e {
+            return f.p[k..k + m].to_vec();
+        }
+        k += m;
+    }
+    for (j, x) in f.spec.measurement().into_iter().enumerate() {
+        if x == e {
+            return f.p[k + j * n..k + (j + 1) * n].to_vec();
+        }
+    }
+    vec![]
+}
+
+fn cosine(a: &[f64], b: &[f64]) -> f64 {
+    let dot: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+    let na: f64 = a.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let nb: f64 = b.iter().map(|x| x * x).sum::<f64>().sqrt();
+    dot / (na * nb).max(1e-300)
+}
+
+/// Wald |t| of the amplitude (first parameter) of physical effect `e` in `f`: Gauss-Newton covariance
+/// of the weighted residuals (sigma known), central differences.
+fn wald_t(rows: &[TowerRow], f: &TowerFit, e: Effect, sigma: [f64; 4]) -> f64 {
+    let ns = f.spec.n_shared();
+    let free: Vec<usize> = (0..ns).collect();
+    let prob = FeatureProblem { rows, spec: &f.spec, sigma, uses: all_uses(rows.len()), full: f.p.clone(), free: free.clone() };
+    let q: Vec<f64> = free.iter().map(|&j| f.p[j]).collect();
+    let mut r = vec![0.0; prob.n_residuals()];
+    prob.residuals(&q, &mut r);
+    let h: Vec<f64> = q.iter().map(|v| 1e-3 * v.abs().max(1e-3)).collect();
+    let j: DMatrix<f64> = jacobian(&prob, &q, &r, &h, true);
+    let Some(cov) = (j.transpose() * &j).try_inverse() else { return 0.0 };
+    let k = coefficient_offset(f, e);
+    let se = cov[(k, k)].max(0.0).sqrt();
+    if se > 0.0 { f.p[k] / se } else { 0.0 }
+}
+
+fn coefficient_offset(f: &TowerFit, e: Effect) -> usize {
+    let mut k = 4 * f.spec.refit_declared as usize;
+    for x in f.spec.physical() {
+        if x == e {
+            return k;
+        }
+        k += x.param_names().len();
+    }
+    k
+}

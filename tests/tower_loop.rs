@@ -1,0 +1,79 @@
+//! Issue 4, acceptance 5 (tower-test half): the loop on Table 1 statistics
+//! (`egress::residual::tower`). Known-truth checks on synthetic Table 1 features (same rows, pulses and
+//! Table 2 models; features from a known model plus Gaussian reading noise), then the real Table 1.
+
+use egress::residual::augmented::{AugmentedModel, PhysParams};
+use egress::residual::tower::{curve, features, rows, run_tower_loop, TowerOptions, TowerRow};
+use egress::residual::Effect;
+use egress::units::INCH;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
+
+/// Reading noise of the synthetic features: 3 ms on the turn times, 0.05 in on the displacements.
+const SIGMA: [f64; 4] = [3e-3, 0.05 * INCH, 3e-3, 0.05 * INCH];
+
+fn synthetic(seed: u64, phys: PhysParams) -> Vec<TowerRow> {
+    let mut rs = rows(&TowerOptions::default()).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    for r in rs.iter_mut() {
+        let f = features(&r.t, &curve(r, &AugmentedModel { base: r.model, phys }, &[]));
+        for j in 0..4 {
+            r.obs[j] = f[j] + Normal::new(0.0, SIGMA[j]).unwrap().sample(&mut rng);
+        }
+    }
+    rs
+}
+
+/// Clean synthetic Table 1 (the declared model is the truth): something accepted in at most 2 of 20
+/// seeds, and at least 18 of 20 end `clean`.
+#[test]
+fn clean_synthetic_table1_accepts_nothing() {
+    let o = TowerOptions::default();
+    let (mut accepted, mut clean) = (0, 0);
+    for seed in 0..20 {
+        let r = run_tower_loop(&synthetic(seed, PhysParams::default()), &o).unwrap();
+        eprintln!("clean seed {seed}: verdict {} accepted {:?} ambiguous {:?}", r.verdict, r.accepted, r.ambiguous);
+        accepted += (!r.accepted.is_empty() || !r.ambiguous.is_empty()) as usize;
+        clean += (r.verdict == "clean") as usize;
+    }
+    eprintln!("clean synthetic Table 1: accepted in {accepted} of 20, verdict clean {clean} of 20");
+    assert!(accepted <= 2, "false positives {accepted} of 20");
+    assert!(clean >= 18, "clean verdicts {clean} of 20");
+}
+
+/// Stiffening (beta = 1) in synthetic Table 1 features: identified first (or in the ambiguous pair)
+/// in at least 8 of 10 seeds, and the held-out displacement error falls whenever it is accepted.
+#[test]
+fn stiffening_in_synthetic_table1_is_identified() {
+    let o = TowerOptions::default();
+    let mut phys = PhysParams::default();
+    phys.set(Effect::Stiffening, &[1.0]);
+    let mut found = 0;
+    for seed in 100..110 {
+        let r = run_tower_loop(&synthetic(seed, phys), &o).unwrap();
+        eprintln!("stiffening seed {seed}: verdict {} accepted {:?} ambiguous {:?} held-out {:.3} -> {:.3} in", r.verdict, r.accepted, r.ambiguous, r.heldout.before_m / INCH, r.heldout.after_m / INCH);
+        let hit = r.accepted.first() == Some(&"stiffening") || (r.accepted.is_empty() && r.ambiguous.contains(&"stiffening"));
+        found += hit as usize;
+        if hit {
+            assert!(r.heldout.after_m < r.heldout.before_m);
+        }
+    }
+    assert!(found >= 8, "identified {found} of 10");
+}
+
+/// The real Table 1: the baseline's systematic miss is the first-turn compression (model deeper than
+/// Table 1 by more than 0.5 in on average, |t| > 5); whatever is accepted lowers chi2 and the held-out
+/// displacement error. Numbers in validation/loop/tower/README.md.
+#[test]
+fn real_table1_loop() {
+    let o = TowerOptions::default();
+    let r = run_tower_loop(&rows(&o).unwrap(), &o).unwrap();
+    let d1 = &r.misses[1];
+    eprintln!("verdict {} accepted {:?} d1 miss {:.2} in t {:.1}; chi2 {:.1} -> {:.1}; held-out {:.3} -> {:.3} in", r.verdict, r.accepted, d1.mean / INCH, d1.t, r.baseline.chi2, r.final_.chi2, r.heldout.before_m / INCH, r.heldout.after_m / INCH);
+    assert!(d1.mean < -0.5 * INCH && d1.t < -5.0, "{d1:?}");
+    if !r.accepted.is_empty() {
+        assert!(r.final_.chi2 < r.baseline.chi2);
+        assert!(r.heldout.after_m < r.heldout.before_m);
+    }
+}
