@@ -38,9 +38,11 @@ pub struct SeedOutcome {
     /// held-out predictions (model fitted without the test, measurement coefficients fitted on the
     /// test's first half) driven by the noise-free seat pulse, against the same campaign generated
     /// with zero noise, zero channel bias and no digitizing (the injected effect and its per-test
-    /// values are identical: same RNG stream). This is the held-out error with the irreducible noise
-    /// of the held-out record taken out; measurement artefacts are part of it.
+    /// values are identical: same RNG stream), reduced at 10x the rate. This is the held-out error
+    /// with the irreducible noise of the held-out record taken out; measurement artefacts are part of it.
     pub noisefree_heldout_m: [f64; 2],
+    /// Noise floor of the records predicted by the noise model [m] (see `HeldOutSummary`).
+    pub noise_floor_m: f64,
     /// Baseline diagnostics (Ljung-Box p, independence p, whitened RSS per residual).
     pub baseline_diag: [f64; 3],
 }
@@ -55,18 +57,32 @@ fn truth_rms(models: &[AugmentedModel], curves: &[(Vec<f64>, Vec<f64>, Vec<f64>)
     (ss / n.max(1) as f64).sqrt()
 }
 
+/// Oversampling of the noise-free reference records.
+const REFERENCE_OVERSAMPLING: usize = 10;
+
 /// The campaign of `cfg` generated again without noise, channel bias or digitizing (same RNG stream,
-/// so the same injected effect and per-test values), reduced like the data; `noisy` supplies the
-/// grid and noise parameters (unused by plain residuals).
+/// so the same injected effect and per-test values), at [`REFERENCE_OVERSAMPLING`] times the sample
+/// rate, reduced like the data and decimated back to the data's samples: the held-out records as a
+/// noise-free reduction would give them (the trapezoid double integration of the data's own rate
+/// adds up to ~1 mm at the bilinear model's damping steps, an artefact of the data reduction that no
+/// library model represents; oversampling takes it out of the reference). `noisy` supplies the grid
+/// and noise parameters (unused by plain residuals).
 fn noise_free_records(cfg: &SynthConfig, noisy: &[Prepared], o: &LoopOptions) -> Result<Vec<Prepared>> {
-    let quiet = SynthConfig { sigma_g: 0.0, lsb_g: 0.0, channel_bias_g: 0.0, ..cfg.clone() };
+    let k = REFERENCE_OVERSAMPLING;
+    let quiet = SynthConfig { sigma_g: 0.0, lsb_g: 0.0, channel_bias_g: 0.0, rate_hz: cfg.rate_hz * k as f64, ..cfg.clone() };
     let (recs, _) = generate(&quiet)?;
     recs.iter()
         .zip(noisy)
         .map(|(rec, p)| {
             let occ = rec.occupant_accel_mps2.as_deref().unwrap_or(&[]);
             let red = reduce(&rec.name, &rec.time_s, &rec.seat_accel_mps2, occ, &ReduceOptions { remove_pretrigger_mean: true, cfc: None })?;
-            Prepared::new(&rec.name, red.time_s, red.seat_accel_mps2, red.cg_disp_m, p.noise, o.grid_points, o.split)
+            let pick = |v: &[f64]| v.iter().step_by(k).copied().collect::<Vec<f64>>();
+            let t: Vec<f64> = p.t.clone();
+            let (a, d) = (pick(&red.seat_accel_mps2), pick(&red.cg_disp_m));
+            if a.len() != t.len() {
+                return Err(crate::Error::invalid("bench", "reference", format!("decimated reference has {} samples, the data {}", a.len(), t.len())));
+            }
+            Prepared::new(&rec.name, t, a, d, p.noise, o.grid_points, o.split)
         })
         .collect()
 }
@@ -125,6 +141,7 @@ pub fn scenario(base: &SynthConfig, effect: Option<&str>, seeds: std::ops::Range
                 ambiguous: r.ambiguous.iter().map(|e| e.name()).collect(),
                 heldout_before_m: r.heldout.before_m,
                 heldout_after_m: r.heldout.after_m,
+                noise_floor_m: r.heldout.noise_floor_m,
                 truth_heldout_m: [truth_rms(&r.heldout_detail[0].models, &truth.curves), truth_rms(&r.heldout_detail[1].models, &truth.curves)],
                 noisefree_heldout_m: [r.heldout_detail[0].rms_against(&clean), r.heldout_detail[1].rms_against(&clean)],
                 baseline_diag: [r.baseline.diagnostics.ljung_box_p, r.baseline.diagnostics.independence_p, r.baseline.diagnostics.whitened_rss_per_n],

@@ -138,6 +138,10 @@ pub struct HeldOutSummary {
     pub after_peak_m: f64,
     /// How the held-out data were chosen.
     pub method: &'static str,
+    /// Noise floor [m]: the RMS the noise model predicts for the random noise alone in the records
+    /// (root of the mean covariance diagonal over the tests' grids). A held-out error near it is as
+    /// low as the data can show (about 1 mm for the synthetic bench's 0.05 g per sample at 2 kHz).
+    pub noise_floor_m: f64,
 }
 
 /// The loop's result.
@@ -438,6 +442,7 @@ pub fn run_loop(mut tests: Vec<Prepared>, mass_kg: f64, o: &LoopOptions) -> Resu
             after_m: current_ho.rms_m,
             before_peak_m: base_ho.peak_m,
             after_peak_m: current_ho.peak_m,
+            noise_floor_m: (tests.iter().filter_map(|t| t.w.as_ref().map(|w| w.mean_variance())).sum::<f64>() / tests.len().max(1) as f64).sqrt(),
             method: if tests.len() > 1 { "leave-one-test-out; per-test coefficients fitted on the first half of the held-out test" } else { "late half of the record" },
         },
         tests: test_errs,

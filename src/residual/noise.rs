@@ -230,6 +230,13 @@ impl Whitener {
         Ok(Whitener { rows, m })
     }
 
+    /// Mean of the covariance's diagonal [m^2]: the expected mean square of the noise alone in the
+    /// test's displacement over the grid (what no model's error against the data can go below).
+    pub fn mean_variance(&self) -> f64 {
+        let m = self.m;
+        (0..m).map(|i| self.rows[i * m..i * m + i + 1].iter().map(|x| x * x).sum::<f64>()).sum::<f64>() / m.max(1) as f64
+    }
+
     /// Grid size.
     pub fn len(&self) -> usize {
         self.m

@@ -24,7 +24,7 @@ pub fn table(r: &LoopReport) -> String {
     let _ = writeln!(s, "{:<22} {:>28} {:>28}", "held-out peak error", mm_in(r.heldout.before_peak_m), mm_in(r.heldout.after_peak_m));
     let d = |x: &super::diagnose::Diagnostics| format!("LB p {:.3}, indep p {:.3}", x.ljung_box_p, x.independence_p);
     let _ = writeln!(s, "{:<22} {:>28} {:>28}", "whitened diagnostics", d(&r.baseline.diagnostics), d(&r.final_.diagnostics));
-    let _ = writeln!(s, "held-out: {}", r.heldout.method);
+    let _ = writeln!(s, "held-out: {}; noise floor of the records (noise model): {}", r.heldout.method, mm_in(r.heldout.noise_floor_m));
     let _ = writeln!(s, "\n{:<14} {:>28} {:>28} {:>28} {:>28}", "test", "RMS before", "peak before", "RMS after", "peak after");
     for t in &r.tests {
         let _ = writeln!(s, "{:<14} {:>28} {:>28} {:>28} {:>28}", t.name, mm_in(t.before_rms_m), mm_in(t.before_peak_m), mm_in(t.after_rms_m), mm_in(t.after_peak_m));

@@ -140,7 +140,12 @@ pub fn generate(cfg: &SynthConfig) -> Result<(Vec<TestRecord>, Truth)> {
     };
     let model = truth_model(cfg.weight_lb);
     let w1 = model.omega1();
+    // two streams of the seed: the per-test effect values (independent of the sample rate and of the
+    // noise, so a campaign regenerated at another rate or without noise carries the same effect) and
+    // the channel biases and noise
     let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+    let mut vals = ChaCha8Rng::seed_from_u64(cfg.seed);
+    vals.set_stream(1);
     let (phys, params) = match effect {
         Some(Some(e)) if !e.is_measurement() => physical_params(e, cfg.scale, w1),
         _ => (PhysParams::default(), vec![]),
@@ -182,8 +187,8 @@ pub fn generate(cfg: &SynthConfig) -> Result<(Vec<TestRecord>, Truth)> {
             }
         }
         let mut occ: Vec<f64> = a.iter().zip(&rel_acc).map(|(x, y)| x + y).collect();
-        let u = rng.gen_range(0.7..1.3);
-        let sign = if rng.gen_bool(0.5) { 1.0 } else { -1.0 };
+        let u = vals.gen_range(0.7..1.3);
+        let sign = if vals.gen_bool(0.5) { 1.0 } else { -1.0 };
         match effect {
             Some(Some(Effect::AccelBias)) => {
                 let b = sign * u * 0.02 * G * cfg.scale;
