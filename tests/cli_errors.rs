@@ -100,3 +100,8 @@ fn good_input_succeeds() {
         .unwrap();
     assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
 }
+
+#[test]
+fn tower_loop_unknown_dummy_set() {
+    expect_bad(&["tower-loop", "--unknown-group", "300lb", "--out", dir().join("tower").to_str().unwrap()], &["--unknown-group", "300lb", "145lb or 212lb"]);
+}

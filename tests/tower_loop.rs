@@ -72,8 +72,10 @@ fn real_table1_loop() {
     let d1 = &r.misses[1];
     eprintln!("verdict {} accepted {:?} d1 miss {:.2} in t {:.1}; chi2 {:.1} -> {:.1}; held-out {:.3} -> {:.3} in", r.verdict, r.accepted, d1.mean / INCH, d1.t, r.baseline.chi2, r.final_.chi2, r.heldout.before_m / INCH, r.heldout.after_m / INCH);
     assert!(d1.mean < -0.5 * INCH && d1.t < -5.0, "{d1:?}");
-    if !r.accepted.is_empty() {
-        assert!(r.final_.chi2 < r.baseline.chi2);
-        assert!(r.heldout.after_m < r.heldout.before_m);
-    }
+    // measured: `viscoelastic` accepted, systematic-miss p 1.2e-5 -> 0.43, held-out 1.084 -> 1.020 in
+    let loading = ["viscoelastic", "quadratic_damping", "stiffening", "coulomb_friction"];
+    assert!(r.accepted.first().is_some_and(|e| loading.contains(e)), "{:?}", r.accepted);
+    assert!(r.baseline.systematic_p < 0.01 && r.final_.systematic_p > 0.01, "{} -> {}", r.baseline.systematic_p, r.final_.systematic_p);
+    assert!(r.final_.chi2 < r.baseline.chi2);
+    assert!(r.heldout.after_m < r.heldout.before_m);
 }

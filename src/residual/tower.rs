@@ -406,7 +406,7 @@ pub fn predictions(rows: &[TowerRow], fit: &TowerFit) -> Vec<[f64; 4]> {
 
 /// Held-out errors of a fit: RMS of the held-out displacement features [m] and times [s].
 #[derive(Debug, Clone, Copy, Serialize)]
-pub struct TowerHeldOut {
+pub struct HeldOutFeatures {
     /// RMS of the held-out displacement features [m].
     pub disp_rms_m: f64,
     /// RMS of the held-out time features [s].
@@ -416,7 +416,7 @@ pub struct TowerHeldOut {
 /// Held-out errors: leave one row out (shared parameters refit on the others, 20 LM iterations from
 /// the full fit); with per-row coefficients in `fit` or `second_only`, the held-out row's coefficients
 /// are fitted on its first turn and only its second turn is scored.
-fn heldout(rows: &[TowerRow], fit: &TowerFit, sigma: [f64; 4], second_only: bool, w1: f64) -> TowerHeldOut {
+fn heldout(rows: &[TowerRow], fit: &TowerFit, sigma: [f64; 4], second_only: bool, w1: f64) -> HeldOutFeatures {
     let n = rows.len();
     let ns = fit.spec.n_shared();
     let nm = fit.spec.measurement().len();
@@ -450,7 +450,7 @@ fn heldout(rows: &[TowerRow], fit: &TowerFit, sigma: [f64; 4], second_only: bool
             }
         }
     }
-    TowerHeldOut { disp_rms_m: (sd / nd.max(1) as f64).sqrt(), time_rms_s: (st / nt.max(1) as f64).sqrt() }
+    HeldOutFeatures { disp_rms_m: (sd / nd.max(1) as f64).sqrt(), time_rms_s: (st / nt.max(1) as f64).sqrt() }
 }
 
 /// One candidate evaluation.
@@ -506,7 +506,9 @@ pub struct TowerRowReport {
 /// Error summary of a model over the rows.
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct TowerErrors {
-    /// RMS of the displacement features [m].
+    /// RMS of the displacement features (first- and second-turn C.G. displacement, model - Table 1)
+    /// [m]; JSON `rms_error_m` like the curve loop's.
+    #[serde(rename = "rms_error_m")]
     pub disp_rms_m: f64,
     /// RMS of the time features [s].
     pub time_rms_s: f64,
@@ -539,7 +541,7 @@ pub struct TowerReport {
     #[serde(rename = "final")]
     pub final_: TowerErrors,
     /// Held-out displacement RMS before / after [m] (scored on the final model's held-out features).
-    pub heldout: TowerHeldOut2,
+    pub heldout: TowerHeldOutSummary,
     /// Final fit.
     pub final_fit: TowerFit,
     /// Reference: the declared parameters refit on Table 1 (shared factors on k1, k2, Dbot, zeta),
@@ -559,8 +561,8 @@ pub struct TowerReport {
 
 /// Held-out summary.
 #[derive(Debug, Clone, Copy, Serialize)]
-pub struct TowerHeldOut2 {
-    /// Baseline held-out displacement RMS [m].
+pub struct TowerHeldOutSummary {
+    /// Baseline held-out displacement RMS [m] (JSON `heldout.before_m` like the curve loop's).
     pub before_m: f64,
     /// Final held-out displacement RMS [m].
     pub after_m: f64,
@@ -727,7 +729,7 @@ pub fn run_tower_loop(rows: &[TowerRow], o: &TowerOptions) -> Result<TowerReport
         misses,
         baseline: b_err,
         final_: f_err,
-        heldout: TowerHeldOut2 { before_m: hb.disp_rms_m, after_m: ha.disp_rms_m, before_time_s: hb.time_rms_s, after_time_s: ha.time_rms_s },
+        heldout: TowerHeldOutSummary { before_m: hb.disp_rms_m, after_m: ha.disp_rms_m, before_time_s: hb.time_rms_s, after_time_s: ha.time_rms_s },
         final_fit: current,
         declared_refit: (refit_err, refit.p),
         onset_reference,
