@@ -710,7 +710,8 @@ pub fn run_tower_loop(rows: &[TowerRow], o: &TowerOptions) -> Result<TowerReport
     let refit_spec = TowerSpec { effects: vec![], refit_declared: true };
     let refit = fit_spec(rows, &refit_spec, sigma, &baseline, w1);
     let refit_err = errors(rows, &refit, sigma);
-    let onset_reference = onset_reference(o, sigma)?;
+    let obs: Vec<[f64; 4]> = rows.iter().map(|r| r.obs).collect();
+    let onset_reference = onset_reference(o, sigma, &obs)?;
     let verdict = if !ambiguous.is_empty() {
         "ambiguous"
     } else if accepted.is_empty() {
@@ -756,8 +757,17 @@ pub struct OnsetReference {
 }
 
 /// Scan the catapult onset rate (100 to 3000 g/s, 30 log steps, those with a shape for every row)
-/// with the noise scales `sigma`.
-pub fn onset_reference(o: &TowerOptions, sigma: [f64; 4]) -> Result<OnsetReference> {
+/// with the noise scales `sigma`, against the observed features `obs` (one per Table 1 row, in order).
+pub fn onset_reference(o: &TowerOptions, sigma: [f64; 4], obs: &[[f64; 4]]) -> Result<OnsetReference> {
+    let with_obs = |mut rs: Vec<TowerRow>| -> Option<Vec<TowerRow>> {
+        if rs.len() != obs.len() {
+            return None;
+        }
+        for (r, f) in rs.iter_mut().zip(obs) {
+            r.obs = *f;
+        }
+        Some(rs)
+    };
     use rayon::prelude::*;
     let baseline = |_: &[TowerRow]| TowerFit { spec: TowerSpec { effects: vec![], refit_declared: false }, p: vec![], chi2: f64::NAN };
     let grid: Vec<(f64, Vec<f64>, Vec<[f64; 4]>)> = (0..30)
@@ -765,7 +775,7 @@ pub fn onset_reference(o: &TowerOptions, sigma: [f64; 4]) -> Result<OnsetReferen
         .filter_map(|k| {
             let onset = 100.0 * 30f64.powf(k as f64 / 29.0);
             // onset rates for which some row's shape does not exist are skipped
-            let rs = rows_with_onset(o, onset).ok()?;
+            let rs = with_obs(rows_with_onset(o, onset).ok()?)?;
             let f = baseline(&rs);
             let pred = predictions(&rs, &f);
             let chi: Vec<f64> = rs.iter().zip(&pred).map(|(r, p)| (0..4).map(|j| ((p[j] - r.obs[j]) / sigma[j]).powi(2)).sum()).collect();
@@ -778,14 +788,13 @@ pub fn onset_reference(o: &TowerOptions, sigma: [f64; 4]) -> Result<OnsetReferen
     let total = |g: &(f64, Vec<f64>, Vec<[f64; 4]>), skip: Option<usize>| g.1.iter().enumerate().filter(|(i, _)| Some(*i) != skip).map(|(_, c)| c).sum::<f64>();
     let argmin = |skip: Option<usize>| (0..grid.len()).min_by(|&a, &b| total(&grid[a], skip).partial_cmp(&total(&grid[b], skip)).unwrap_or(std::cmp::Ordering::Equal)).unwrap_or(0);
     let best = argmin(None);
-    let rs = rows_with_onset(o, grid[best].0)?;
+    let rs = with_obs(rows_with_onset(o, grid[best].0)?).ok_or_else(|| Error::invalid("tower-loop", "rows", "row count changed"))?;
     let errors = errors(&rs, &baseline(&rs), sigma);
-    let obs = rows(o)?;
     let (mut sd, mut nd) = (0.0, 0usize);
-    for (i, r) in obs.iter().enumerate() {
+    for (i, f) in obs.iter().enumerate() {
         let g = &grid[argmin(Some(i))];
         for j in [1, 3] {
-            sd += (g.2[i][j] - r.obs[j]).powi(2);
+            sd += (g.2[i][j] - f[j]).powi(2);
             nd += 1;
         }
     }
