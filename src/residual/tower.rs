@@ -622,14 +622,13 @@ pub fn run_tower_loop(rows: &[TowerRow], o: &TowerOptions) -> Result<TowerReport
     let mut sigma = [0.0; 4];
     let mut misses = Vec::new();
     for j in 0..4 {
-        let mut r: Vec<f64> = rows.iter().zip(&pred0).map(|(row, f)| f[j] - row.obs[j]).collect();
+        let r: Vec<f64> = rows.iter().zip(&pred0).map(|(row, f)| f[j] - row.obs[j]).collect();
         let med = median(&mut r.clone());
         let mut dev: Vec<f64> = r.iter().map(|x| (x - med).abs()).collect();
         sigma[j] = (1.4826 * median(&mut dev)).max(RESOLUTION[j] / 12f64.sqrt());
         let mean = r.iter().sum::<f64>() / n as f64;
         let sd = (r.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt();
         let outlier_rows = rows.iter().zip(&r).filter(|(_, x)| (**x - med).abs() > 3.0 * sigma[j]).map(|(row, _)| row.test.clone()).collect();
-        r.clear();
         misses.push(FeatureMiss { feature: FEATURES[j], mean, t: mean / (sd / (n as f64).sqrt()).max(1e-300), sigma: sigma[j], outlier_rows });
     }
     let baseline = TowerFit { chi2: weighted_residuals(rows, &baseline, sigma).iter().map(|x| x * x).sum(), ..baseline };
