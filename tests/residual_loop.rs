@@ -46,8 +46,8 @@ fn identified(effect: &str, seeds: u64, min_ident: usize) -> Scenario {
 }
 
 /// Acceptance (2) and (3) for the six required effects, 12 seeds each in this file (20 for
-/// `stiffening`, which sits at 18/20 = 90 %: its two misses fall among the first 12 seeds; the
-/// README's 20-seed numbers come from `regenerate_validation_numbers`): identified in >= 90 %, and
+/// `stiffening`, whose one miss in 40 falls among the first 12 seeds; the README's 40-seed numbers
+/// come from `regenerate_validation_numbers`): identified in >= 90 %, and
 /// the held-out error halved in >= 90 % of the identified seeds. The held-out error of (3) is measured
 /// against the held-out records without their random noise (`noisefree_heldout_m`: the same campaign
 /// regenerated with zero noise); against the noisy data it cannot halve for `stiffening` and
@@ -191,7 +191,7 @@ fn cli_synth_then_loop() {
 #[test]
 #[ignore]
 fn regenerate_validation_numbers() {
-    let s = egress::residual::bench::full_bench(40, 20).unwrap();
+    let s = egress::residual::bench::full_bench(40, 40).unwrap();
     for x in &s {
         report(x);
     }

@@ -41,7 +41,7 @@ pub struct SynthArgs {
     #[arg(long, default_value_t = 40)]
     pub clean_seeds: u64,
     /// Seeds per effect of the bench.
-    #[arg(long, default_value_t = 20)]
+    #[arg(long, default_value_t = 40)]
     pub effect_seeds: u64,
 }
 

@@ -5,7 +5,11 @@
 //!    parameters included, which is conservative for Davies-type nuisances), required at `alpha / K`
 //!    (Bonferroni over the `K` candidates of the round). The `n ln` form reduces to the known-variance
 //!    `Delta RSS_w` when the noise model is right (`RSS_w / n ~ 1`) and is conservative when it is not.
-//! 2. **BIC**: `Delta BIC_w = n ln(RSS_w1/RSS_w0) + q ln n < -10`.
+//! 2. **BIC**: `Delta BIC_w = n ln(RSS_w1/RSS_w0) + q ln n < -margin`, margin 0 (BIC prefers the
+//!    augmented model). Measured on the bench (`validation/loop/README.md`): a margin of 10 (the
+//!    research note's proposal) bought no false-positive protection (clean 0/40 with either) and cost
+//!    power on per-test blocks, where it was the binding gate (accel_bias 33/40 identified with 10,
+//!    39/40 with 0; the missed seeds had LR p-values of 1e-4 to 5e-7).
 //! 3. **Wald**: `|theta / se| > 3` for the amplitude parameter of a shared physical effect (whitened
 //!    Gauss-Newton covariance); not applied to per-test blocks (the LR is their joint test) nor to
 //!    `separation`, whose null is at an infinite preload.
@@ -36,7 +40,7 @@ pub struct GateConfig {
 
 impl Default for GateConfig {
     fn default() -> Self {
-        GateConfig { alpha: 0.05, bic_margin: 10.0, wald_t: 3.0, ambiguity_dbic: 10.0 }
+        GateConfig { alpha: 0.05, bic_margin: 0.0, wald_t: 3.0, ambiguity_dbic: 10.0 }
     }
 }
 

@@ -20,10 +20,12 @@
 //!    per row. Also reported, not a candidate: the declared parameters refit (shared factors on k1,
 //!    k2, Dbot, zeta), which says whether the bilinear form with other numbers would do.
 //! 5. **Gates** ([`super::gates::first_failed`]): `Delta chi2 = chi2_0 - chi2_1` against chi2(q) at
-//!    `alpha / K`; `Delta BIC = -Delta chi2 + q ln n < -10`; Wald |t| > 3 on a physical amplitude;
+//!    `alpha / K`; `Delta BIC = -Delta chi2 + q ln n < -10` (a margin of 10, stricter than the curve
+//!    loop's 0: the noise scales come from the same 9 rows); Wald |t| > 3 on a physical amplitude;
 //!    held-out displacement RMS must fall: leave one row out for shared parameters; for a model with
 //!    per-row coefficients, each held-out row's coefficients are fitted on its first turn and its
-//!    second-turn displacement is the held-out datum (before and after on the same features).
+//!    second-turn displacement is the held-out datum (before and after on the same features, and
+//!    below the baseline's on them too).
 //! 6. **Ambiguity** and **verdict** as in the curve loop; the final check asks whether a systematic
 //!    miss remains: per feature, the mean residual against its own row-to-row scatter (Student t,
 //!    Bonferroni over the 4 features, alpha = 0.01; `unexplained` when it fails). The weighted chi2
@@ -69,7 +71,9 @@ pub struct TowerOptions {
 
 impl Default for TowerOptions {
     fn default() -> Self {
-        TowerOptions { rate_hz: 2000.0, t_end_s: 0.4, unknown_group: "145lb".into(), gates: GateConfig::default(), k_max: 3, library: Effect::ALL.to_vec() }
+        // BIC margin 10 here (the curve loop uses 0): 36 features whose noise scales are estimated from
+        // the same 9 rows, so the chi2 scale itself is uncertain by tens of per cent
+        TowerOptions { rate_hz: 2000.0, t_end_s: 0.4, unknown_group: "145lb".into(), gates: GateConfig { bic_margin: 10.0, ..GateConfig::default() }, k_max: 3, library: Effect::ALL.to_vec() }
     }
 }
 
@@ -670,7 +674,11 @@ pub fn run_tower_loop(rows: &[TowerRow], o: &TowerOptions) -> Result<TowerReport
             let pre = first_failed(&sig, wald, Some((1.0, 0.0)), &o.gates);
             let (ho, failed) = if pre.is_none() {
                 let second_only = e.is_measurement() || !current.spec.measurement().is_empty();
-                let before = heldout(rows, &current, sigma, second_only, w1).disp_rms_m;
+                // the held-out features depend on the model (second turn only with per-row
+                // coefficients), so "before" is the smaller of the current model's and the
+                // baseline's on the same features: an effect never leaves the held-out error above
+                // where the loop started
+                let before = heldout(rows, &current, sigma, second_only, w1).disp_rms_m.min(heldout(rows, &baseline, sigma, second_only, w1).disp_rms_m);
                 let after = heldout(rows, &f, sigma, second_only, w1).disp_rms_m;
                 (Some((before, after)), first_failed(&sig, wald, Some((before, after)), &o.gates))
             } else {
