@@ -150,7 +150,7 @@ pub fn run(assembly: &Assembly, settings: &Settings) -> Result<Record> {
         for stage in STAGES {
             match stage {
                 Stage::SeatKinematics => s.seat = motion.state(s.t),
-                Stage::BodyState => stages::body_state(&mut world, &mut s),
+                Stage::BodyState => stages::body_state(assembly, &mut world, &mut s),
                 Stage::DivergenceCheck => stages::divergence_check(assembly, &s)?,
                 Stage::Contacts => stages::contacts(assembly, &mut s),
                 Stage::JointResistance => stages::joint_resistance(assembly, &mut s, dt),

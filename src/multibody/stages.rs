@@ -63,9 +63,13 @@ pub const MAX_SPEED: f64 = 100.0;
 /// Largest angular speed before a run counts as diverged [rad/s].
 pub const MAX_ANGULAR_SPEED: f64 = 1000.0;
 
-/// [`Stage::BodyState`].
-pub fn body_state(world: &mut World, s: &mut State) {
+/// [`Stage::BodyState`]: body kinematics from rapier, their world-frame inverse inertias, and the
+/// per-step accumulators cleared.
+pub fn body_state(a: &Assembly, world: &mut World, s: &mut State) {
     world.read(&mut s.bodies);
+    for b in 0..s.bodies.len() {
+        s.inv_inertia[b] = inv_inertia(a, s, b);
+    }
     s.force.iter_mut().chain(s.torque.iter_mut()).chain(s.plane_force.iter_mut()).chain(s.joint_torque.iter_mut()).for_each(|v| *v = Vector3::zeros());
     s.belt_tension.iter_mut().for_each(|v| *v = 0.0);
     s.elastic_energy = 0.0;
@@ -182,7 +186,7 @@ pub fn joint_resistance(a: &Assembly, s: &mut State, dt: f64) {
             omega_parent: kp.omega,
             omega_child: kc.omega,
         };
-        let k_world = inv_inertia(a, s, jr.parent) + inv_inertia(a, s, jr.child);
+        let k_world = s.inv_inertia[jr.parent] + s.inv_inertia[jr.child];
         let jm = m.parent.to_rotation_matrix();
         let k_joint = jm.matrix().transpose() * k_world * jm.matrix();
         let t = r.torque_implicit(&m, &k_joint, dt);

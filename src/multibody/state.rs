@@ -1,6 +1,6 @@
 //! The mutable state of one run between and within steps (everything rapier does not hold).
 
-use nalgebra::{Unit, Vector3};
+use nalgebra::{Matrix3, Unit, Vector3};
 
 use super::assembly::Assembly;
 use super::seat::SeatState;
@@ -17,6 +17,9 @@ pub struct State {
     pub seat: SeatState,
     /// Body poses and velocities at `t`, inertial frame.
     pub bodies: Vec<BodyKinematics>,
+    /// World-frame inverse inertia tensor of each body at `t` about its C.G. [1/(kg m^2)] (set by
+    /// the body-state stage; the implicit joint damping uses it).
+    pub inv_inertia: Vec<Matrix3<f64>>,
     /// Force accumulated on each body this step, through its C.G., inertial frame [N].
     pub force: Vec<Vector3<f64>>,
     /// Torque accumulated on each body this step, about its C.G., inertial frame [N m].
@@ -50,6 +53,7 @@ impl State {
             t,
             seat,
             bodies,
+            inv_inertia: vec![Matrix3::zeros(); n],
             force: vec![Vector3::zeros(); n],
             torque: vec![Vector3::zeros(); n],
             plane_contacts: vec![ContactState::default(); d.plane_contacts.len()],
