@@ -308,7 +308,12 @@ pub fn build(spec: &ScenarioSpec, src: &str) -> Result<Scenario> {
         PulseChoice::Seat => match &seat.pulse {
             Pulse::Table(tp) => {
                 if tp.angular_accel_rad_s2.iter().any(|w| w.norm() > 0.0) {
-                    notes.push("the seat pulse's angular accelerations are not applied (the engine's seat translates only)".into());
+                    let r = tp.unapplied_rotation(spec.duration_s);
+                    let when = r.first_5deg_s.map_or(String::new(), |t| format!("; the rotation exceeds 5 deg from {t:.3} s on: read results after that time with care"));
+                    notes.push(format!(
+                        "the seat pulse's angular accelerations are not applied (the engine's seat translates only); applied, they would turn the seat by up to {:.1} deg in this run ({:.1} deg at its end){when}",
+                        r.max_deg, r.at_end_deg
+                    ));
                 }
                 (tp.t_s.clone(), tp.accel_mps2.clone())
             }
