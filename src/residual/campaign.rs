@@ -61,7 +61,27 @@ pub(crate) fn cumtrapz(t: &[f64], y: &[f64]) -> Vec<f64> {
 }
 
 /// Regressor index of a measurement effect in [`Prepared::phi`].
-fn phi_index(e: Effect) -> usize {
+/// The measurement effects' regressors at the samples `t` [s] for seat acceleration `a` [m/s^2] and
+/// relative displacement `d` [m]: `t^2/2`, `t^3/6`, occupant velocity `int A + d'` (central
+/// differences) and occupant displacement `int int A + d` (trapezoid integrals from `t[0]`), in the
+/// order of [`phi_index`].
+pub(crate) fn measurement_regressors(t: &[f64], a: &[f64], d: &[f64]) -> [Vec<f64>; 4] {
+    let n = t.len();
+    let vs = cumtrapz(t, a);
+    let xs = cumtrapz(t, &vs);
+    let dv: Vec<f64> = (0..n)
+        .map(|i| {
+            let (lo, hi) = (i.saturating_sub(1), (i + 1).min(n - 1));
+            (d[hi] - d[lo]) / (t[hi] - t[lo])
+        })
+        .collect();
+    let vs: Vec<f64> = vs.iter().zip(&dv).map(|(a, b)| a + b).collect();
+    let xs: Vec<f64> = xs.iter().zip(d).map(|(a, b)| a + b).collect();
+    [t.iter().map(|x| x * x / 2.0).collect(), t.iter().map(|x| x * x * x / 6.0).collect(), vs, xs]
+}
+
+/// Index of a measurement effect's regressor in [`measurement_regressors`].
+pub(crate) fn phi_index(e: Effect) -> usize {
     match e {
         Effect::AccelBias => 0,
         Effect::BiasDrift => 1,
@@ -83,17 +103,7 @@ impl Prepared {
         let grid: Vec<usize> = (1..n).filter(|i| i % step == 0).collect();
         let t_end = t[n - 1];
         let m_early = grid.iter().filter(|&&i| t[i] <= split * t_end).count();
-        let vs = cumtrapz(&t, &a);
-        let xs = cumtrapz(&t, &vs);
-        let dv: Vec<f64> = (0..n)
-            .map(|i| {
-                let (lo, hi) = (i.saturating_sub(1), (i + 1).min(n - 1));
-                (d[hi] - d[lo]) / (t[hi] - t[lo])
-            })
-            .collect();
-        let vs: Vec<f64> = vs.iter().zip(&dv).map(|(a, b)| a + b).collect();
-        let xs: Vec<f64> = xs.iter().zip(&d).map(|(a, b)| a + b).collect();
-        let phi = [t.iter().map(|x| x * x / 2.0).collect(), t.iter().map(|x| x * x * x / 6.0).collect(), vs, xs];
+        let phi = measurement_regressors(&t, &a, &d);
         Ok(Prepared { name: name.into(), t, a, d, grid, noise, w: None, phi, m_early })
     }
 

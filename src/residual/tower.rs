@@ -36,7 +36,7 @@ use statrs::distribution::{ContinuousCDF, StudentsT};
 use serde::Serialize;
 
 use super::augmented::{AugmentedModel, PhysParams};
-use super::campaign::cumtrapz;
+use super::campaign::{measurement_regressors, phi_index};
 use super::diagnose::chi2_sf;
 use super::effects::Effect;
 use super::gates::{first_failed, GateConfig, Significance, AMBIGUITY_COSINE};
@@ -92,9 +92,6 @@ pub struct TowerRow {
     pub a: Vec<f64>,
     /// Table 1 features (order of [`FEATURES`]).
     pub obs: [f64; 4],
-    /// Seat velocity `int A` [m/s] and displacement `int int A` [m] (measurement regressors).
-    vs: Vec<f64>,
-    xs: Vec<f64>,
 }
 
 /// Build the rows: Table 1, the reconstructed pulses, and the Table 2 bilinear sets.
@@ -117,9 +114,7 @@ pub fn rows_with_onset(o: &TowerOptions, onset_g_per_s: f64) -> Result<Vec<Tower
         .map(|r| {
             let group = if r.group.is_empty() { o.unknown_group.clone() } else { r.group.clone() };
             let (t, a) = r.stats.pulse_with_onset(&format!("Table 1 test {}", r.test), onset_g_per_s)?.sample(1.0 / o.rate_hz, o.t_end_s);
-            let vs = cumtrapz(&t, &a);
-            let xs = cumtrapz(&t, &vs);
-            Ok(TowerRow { test: r.test.clone(), model: group_model(&group)?, group, t, a, obs: [r.t_first_s, r.d_first_m, r.t_second_s, r.d_second_m], vs, xs })
+            Ok(TowerRow { test: r.test.clone(), model: group_model(&group)?, group, t, a, obs: [r.t_first_s, r.d_first_m, r.t_second_s, r.d_second_m] })
         })
         .collect()
 }
@@ -206,25 +201,18 @@ fn coef_bound(e: Effect) -> (f64, f64) {
     }
 }
 
-/// The predicted curve `cg_disp` [m] of a row: the model's response plus its measurement terms.
+/// The predicted curve `cg_disp` [m] of a row: the model's response plus its measurement terms (the
+/// curve loop's regressors, [`measurement_regressors`], of the model's own response).
 pub fn curve(row: &TowerRow, model: &AugmentedModel, coefs: &[(Effect, f64)]) -> Vec<f64> {
     let mut d = vec![0.0; row.t.len()];
     model.simulate_into(&row.t, &row.a, &mut d, None);
-    let n = d.len();
-    let base = d.clone();
+    if coefs.is_empty() {
+        return d;
+    }
+    let phi = measurement_regressors(&row.t, &row.a, &d);
     for &(e, c) in coefs {
-        for i in 0..n {
-            let t = row.t[i];
-            let phi = match e {
-                Effect::AccelBias => t * t / 2.0,
-                Effect::BiasDrift => t * t * t / 6.0,
-                Effect::TimeOffset => {
-                    let (lo, hi) = (i.saturating_sub(1), (i + 1).min(n - 1));
-                    row.vs[i] + (base[hi] - base[lo]) / (row.t[hi] - row.t[lo])
-                }
-                _ => row.xs[i] + base[i],
-            };
-            d[i] += c * phi;
+        for (x, ph) in d.iter_mut().zip(&phi[phi_index(e)]) {
+            *x += c * ph;
         }
     }
     d
