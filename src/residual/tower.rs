@@ -140,6 +140,21 @@ impl TowerSpec {
     fn n_shared(&self) -> usize {
         4 * self.refit_declared as usize + self.physical().iter().map(|e| e.param_names().len()).sum::<usize>()
     }
+    /// Where effect `e`'s parameters sit in the parameter vector for `n_rows` rows: its shared
+    /// physical parameters, or its per-row coefficients (None when `e` is not in the spec).
+    fn param_range(&self, e: Effect, n_rows: usize) -> Option<std::ops::Range<usize>> {
+        let mut k = 4 * self.refit_declared as usize;
+        for x in self.physical() {
+            let m = x.param_names().len();
+            if x == e {
+                return Some(k..k + m);
+            }
+            k += m;
+        }
+        let j = self.measurement().iter().position(|x| *x == e)?;
+        Some(k + j * n_rows..k + (j + 1) * n_rows)
+    }
+
     /// Number of parameters for `n_rows` rows.
     pub fn n_params(&self, n_rows: usize) -> usize {
         self.n_shared() + self.measurement().len() * n_rows
@@ -348,23 +363,13 @@ fn starts_for(spec: &TowerSpec, cur: &TowerFit, n_rows: usize, w1: f64) -> Vec<V
             if spec.refit_declared {
                 p.extend(if cur.spec.refit_declared { cur.p[..4].to_vec() } else { vec![1.0; 4] });
             }
-            let mut kc = 4 * cur.spec.refit_declared as usize;
-            let cur_phys = cur.spec.physical();
-            for e in spec.physical() {
-                let m = e.param_names().len();
-                if let Some(pos) = cur_phys.iter().position(|x| *x == e) {
-                    let off = kc + cur_phys[..pos].iter().map(|x| x.param_names().len()).sum::<usize>();
-                    p.extend_from_slice(&cur.p[off..off + m]);
-                } else {
-                    p.extend_from_slice(ns);
-                }
-            }
-            kc += cur.spec.physical().iter().map(|x| x.param_names().len()).sum::<usize>();
-            let cur_meas = cur.spec.measurement();
-            for e in spec.measurement() {
-                match cur_meas.iter().position(|x| *x == e) {
-                    Some(pos) => p.extend_from_slice(&cur.p[kc + pos * n_rows..kc + (pos + 1) * n_rows]),
-                    None => p.extend(std::iter::repeat(0.0).take(n_rows)),
+            // every effect in spec order: the current fit's values when it has the effect, else the
+            // new effect's start (physical) or zero coefficients (measurement)
+            for e in spec.physical().into_iter().chain(spec.measurement()) {
+                match cur.spec.param_range(e, n_rows) {
+                    Some(r) => p.extend_from_slice(&cur.p[r]),
+                    None if e.is_measurement() => p.extend(std::iter::repeat(0.0).take(n_rows)),
+                    None => p.extend_from_slice(ns),
                 }
             }
             p
@@ -798,20 +803,7 @@ pub fn onset_reference(o: &TowerOptions, sigma: [f64; 4], obs: &[[f64; 4]]) -> R
 
 /// The refit's parameters of effect `e`: its shared physical parameters, or its per-row coefficients.
 fn coefficients(f: &TowerFit, e: Effect, n: usize) -> Vec<f64> {
-    let mut k = 4 * f.spec.refit_declared as usize;
-    for x in f.spec.physical() {
-        let m = x.param_names().len();
-        if x == e {
-            return f.p[k..k + m].to_vec();
-        }
-        k += m;
-    }
-    for (j, x) in f.spec.measurement().into_iter().enumerate() {
-        if x == e {
-            return f.p[k + j * n..k + (j + 1) * n].to_vec();
-        }
-    }
-    vec![]
+    f.spec.param_range(e, n).map_or(vec![], |r| f.p[r].to_vec())
 }
 
 fn cosine(a: &[f64], b: &[f64]) -> f64 {
@@ -833,18 +825,7 @@ fn wald_t(rows: &[TowerRow], f: &TowerFit, e: Effect, sigma: [f64; 4]) -> f64 {
     let h: Vec<f64> = q.iter().map(|v| 1e-3 * v.abs().max(1e-3)).collect();
     let j: DMatrix<f64> = jacobian(&prob, &q, &r, &h, true);
     let Some(cov) = (j.transpose() * &j).try_inverse() else { return 0.0 };
-    let k = coefficient_offset(f, e);
+    let Some(k) = f.spec.param_range(e, rows.len()).map(|r| r.start) else { return 0.0 };
     let se = cov[(k, k)].max(0.0).sqrt();
     if se > 0.0 { f.p[k] / se } else { 0.0 }
-}
-
-fn coefficient_offset(f: &TowerFit, e: Effect) -> usize {
-    let mut k = 4 * f.spec.refit_declared as usize;
-    for x in f.spec.physical() {
-        if x == e {
-            return k;
-        }
-        k += x.param_names().len();
-    }
-    k
 }
