@@ -315,6 +315,13 @@ pub struct TowerFit {
     pub chi2: f64,
 }
 
+impl TowerFit {
+    /// The declared model alone (Table 2 parameters, no effect, nothing to fit).
+    fn declared() -> Self {
+        TowerFit { spec: TowerSpec { effects: vec![], refit_declared: false }, p: vec![], chi2: f64::NAN }
+    }
+}
+
 /// Fit the free parameters `free` of `spec` on `uses`, from each of `starts` (full vectors; several
 /// starts get 8 LM iterations each, the best is refined).
 fn fit_free(rows: &[TowerRow], spec: &TowerSpec, sigma: [f64; 4], uses: Vec<(usize, [bool; 4])>, starts: &[Vec<f64>], free: Vec<usize>, w1: f64) -> (Vec<f64>, f64) {
@@ -584,7 +591,7 @@ fn errors(rows: &[TowerRow], fit: &TowerFit, sigma: [f64; 4]) -> TowerErrors {
     }
     let n = 4 * rows.len();
     let dof = n.saturating_sub(fit.p.len()).max(1);
-    let chi2: f64 = weighted_residuals(rows, fit, sigma).iter().map(|x| x * x).sum();
+    let chi2: f64 = rows.iter().zip(&pred).flat_map(|(r, f)| (0..4).map(move |j| (f[j] - r.obs[j]) / sigma[j])).map(|x| x * x).sum();
     let nr = rows.len() as f64;
     let student = StudentsT::new(0.0, 1.0, nr - 1.0).ok();
     let systematic_p = (0..4)
@@ -612,8 +619,7 @@ pub fn run_tower_loop(rows: &[TowerRow], o: &TowerOptions) -> Result<TowerReport
         return Err(Error::invalid("tower-loop", "rows", format!("need at least 3 Table 1 rows, got {n}")));
     }
     let w1 = rows[0].model.omega1();
-    let base_spec = TowerSpec { effects: vec![], refit_declared: false };
-    let baseline = TowerFit { spec: base_spec.clone(), p: vec![], chi2: f64::NAN };
+    let baseline = TowerFit::declared();
     let pred0 = predictions(rows, &baseline);
     // noise model: robust scatter of the baseline miss per feature
     let mut sigma = [0.0; 4];
@@ -638,7 +644,11 @@ pub fn run_tower_loop(rows: &[TowerRow], o: &TowerOptions) -> Result<TowerReport
         "data: Table 1 turn statistics (no curves are printed in the paper); pulses reconstructed from Table 1 (crate::paper::pulse)".to_string(),
         format!("rows not named in Table 2 use the {} dummy set", o.unknown_group),
     ];
+    // held-out errors of the baseline and of the current model, per scoring (all features, second
+    // turn only), computed once (the baseline's) and once per round (the current model's)
+    let mut base_ho: [Option<HeldOutFeatures>; 2] = [None, None];
     for round in 1..=o.k_max {
+        let mut cur_ho: [Option<f64>; 2] = [None, None];
         let cands: Vec<Effect> = o.library.iter().copied().filter(|e| !current.spec.effects.contains(e)).collect();
         if cands.is_empty() {
             break;
@@ -671,7 +681,9 @@ pub fn run_tower_loop(rows: &[TowerRow], o: &TowerOptions) -> Result<TowerReport
                 // coefficients), so "before" is the smaller of the current model's and the
                 // baseline's on the same features: an effect never leaves the held-out error above
                 // where the loop started
-                let before = heldout(rows, &current, sigma, second_only, w1).disp_rms_m.min(heldout(rows, &baseline, sigma, second_only, w1).disp_rms_m);
+                let so = second_only as usize;
+                let b0 = base_ho[so].get_or_insert_with(|| heldout(rows, &baseline, sigma, second_only, w1)).disp_rms_m;
+                let before = *cur_ho[so].get_or_insert_with(|| heldout(rows, &current, sigma, second_only, w1).disp_rms_m.min(b0));
                 let after = heldout(rows, &f, sigma, second_only, w1).disp_rms_m;
                 (Some((before, after)), first_failed(&sig, wald, Some((before, after)), &o.gates))
             } else {
@@ -702,7 +714,7 @@ pub fn run_tower_loop(rows: &[TowerRow], o: &TowerOptions) -> Result<TowerReport
     let b_err = errors(rows, &baseline, sigma);
     let f_err = errors(rows, &current, sigma);
     let second_only = !current.spec.measurement().is_empty();
-    let hb = heldout(rows, &baseline, sigma, second_only, w1);
+    let hb = *base_ho[second_only as usize].get_or_insert_with(|| heldout(rows, &baseline, sigma, second_only, w1));
     let ha = heldout(rows, &current, sigma, second_only, w1);
     if second_only {
         notes.push("held-out summary scored on the second-turn features (the final model has per-row coefficients, fitted on each held-out row's first turn)".into());
@@ -769,15 +781,14 @@ pub fn onset_reference(o: &TowerOptions, sigma: [f64; 4], obs: &[[f64; 4]]) -> R
         Some(rs)
     };
     use rayon::prelude::*;
-    let baseline = |_: &[TowerRow]| TowerFit { spec: TowerSpec { effects: vec![], refit_declared: false }, p: vec![], chi2: f64::NAN };
+    let declared = TowerFit::declared();
     let grid: Vec<(f64, Vec<f64>, Vec<[f64; 4]>)> = (0..30)
         .into_par_iter()
         .filter_map(|k| {
             let onset = 100.0 * 30f64.powf(k as f64 / 29.0);
             // onset rates for which some row's shape does not exist are skipped
             let rs = with_obs(rows_with_onset(o, onset).ok()?)?;
-            let f = baseline(&rs);
-            let pred = predictions(&rs, &f);
+            let pred = predictions(&rs, &declared);
             let chi: Vec<f64> = rs.iter().zip(&pred).map(|(r, p)| (0..4).map(|j| ((p[j] - r.obs[j]) / sigma[j]).powi(2)).sum()).collect();
             Some((onset, chi, pred))
         })
@@ -789,7 +800,7 @@ pub fn onset_reference(o: &TowerOptions, sigma: [f64; 4], obs: &[[f64; 4]]) -> R
     let argmin = |skip: Option<usize>| (0..grid.len()).min_by(|&a, &b| total(&grid[a], skip).partial_cmp(&total(&grid[b], skip)).unwrap_or(std::cmp::Ordering::Equal)).unwrap_or(0);
     let best = argmin(None);
     let rs = with_obs(rows_with_onset(o, grid[best].0)?).ok_or_else(|| Error::invalid("tower-loop", "rows", "row count changed"))?;
-    let errors = errors(&rs, &baseline(&rs), sigma);
+    let errors = errors(&rs, &declared, sigma);
     let (mut sd, mut nd) = (0.0, 0usize);
     for (i, f) in obs.iter().enumerate() {
         let g = &grid[argmin(Some(i))];
