@@ -106,13 +106,15 @@ fn real_table1_loop() {
     assert!(r.heldout.after_m < r.heldout.before_m);
 }
 
-/// Issue 11, acceptance 4 (partly met): with Table 2's linear set as the declared model, `bottoming`
-/// (the paper's two-slope spring) passes every gate in round 1 on the real Table 1, its held-out
-/// displacement error below the baseline's and its bottoming distance inside the measured stroke.
-/// (It is not the first accepted: `quadratic_damping` has the lower Delta BIC; see
-/// `validation/loop/tower/README.md`.)
+/// Issue 11, acceptance 4: with Table 2's linear set as the declared model, the loop names `bottoming`
+/// (the paper's two-slope spring, first-phase stiffness, jump and bottoming distance free) on the real
+/// Table 1: it passes every gate in round 1 with its held-out displacement error below the baseline's
+/// and its bottoming distance inside the measured stroke, and it is accepted (after
+/// `quadratic_damping`, whose Delta BIC is lower in round 1); the final held-out error is below the
+/// baseline's. Measured: accepted quadratic_damping, bottoming; held-out 1.135 -> 0.896 in
+/// (`validation/loop/tower/README.md`).
 #[test]
-fn linear_baseline_bottoming_passes_every_gate() {
+fn linear_baseline_names_bottoming() {
     use egress::fit::ModelKind;
     let o = TowerOptions {
         baseline: ModelKind::Linear,
@@ -121,6 +123,13 @@ fn linear_baseline_bottoming_passes_every_gate() {
     };
     let rs = rows(&o).unwrap();
     let r = run_tower_loop(&rs, &o).unwrap();
+    eprintln!(
+        "linear baseline: verdict {} accepted {:?}; held-out {:.3} -> {:.3} in",
+        r.verdict,
+        r.accepted,
+        r.heldout.before_m / INCH,
+        r.heldout.after_m / INCH
+    );
     let c = r
         .candidates
         .iter()
@@ -129,9 +138,52 @@ fn linear_baseline_bottoming_passes_every_gate() {
     assert_eq!(c.failed_gate, None, "{c:?}");
     let (before, after) = c.heldout_m.unwrap();
     assert!(after < before, "{before} -> {after}");
+    // parameters: first-phase stiffness factor, dk, dbot [m]
     let dmax = rs.iter().fold(0.0f64, |m, x| m.max(-x.obs[1]));
-    assert!(c.params[0] > 0.0 && c.params[1] > 0.05 * dmax && c.params[1] < dmax, "{:?}", c.params);
+    let p = &c.params;
+    assert!(p.len() == 3 && p[0] > 0.0 && p[1] > 0.0, "{p:?}");
+    assert!(p[2] > 0.05 * dmax && p[2] < dmax, "{p:?}");
+    assert!(r.accepted.contains(&"bottoming"), "{:?}", r.accepted);
+    assert!(r.heldout.after_m < r.heldout.before_m);
     // the bilinear baseline never offers it
     let rb = run_tower_loop(&rows(&TowerOptions::default()).unwrap(), &TowerOptions::default()).unwrap();
     assert!(rb.candidates.iter().all(|c| c.effect != "bottoming"));
+}
+
+/// Known truth for the linear baseline: synthetic Table 1 features from Table 2's *bilinear* models
+/// (the paper's finding as data), Table 2's linear set declared. The loop accepts `bottoming` first in
+/// at least 8 of 10 seeds, and the held-out displacement error falls whenever it does.
+#[test]
+fn linear_baseline_on_bilinear_truth_finds_bottoming() {
+    use egress::fit::ModelKind;
+    let o = TowerOptions {
+        baseline: ModelKind::Linear,
+        library: Effect::library(ModelKind::Linear),
+        ..TowerOptions::default()
+    };
+    let mut found = 0;
+    for seed in 200..210 {
+        // features of the bilinear truth (default options: Table 2's bilinear sets), declared linear
+        let truth = synthetic(seed, PhysParams::default());
+        let mut rs = rows(&o).unwrap();
+        for (r, t) in rs.iter_mut().zip(&truth) {
+            r.obs = t.obs;
+        }
+        let r = run_tower_loop(&rs, &o).unwrap();
+        eprintln!(
+            "bilinear truth seed {seed}: verdict {} accepted {:?} ambiguous {:?} held-out {:.3} -> {:.3} in",
+            r.verdict,
+            r.accepted,
+            r.ambiguous,
+            r.heldout.before_m / INCH,
+            r.heldout.after_m / INCH
+        );
+        let hit = r.accepted.first() == Some(&"bottoming")
+            || (r.accepted.is_empty() && r.ambiguous.contains(&"bottoming"));
+        found += hit as usize;
+        if hit {
+            assert!(r.heldout.after_m < r.heldout.before_m);
+        }
+    }
+    assert!(found >= 8, "identified {found} of 10");
 }

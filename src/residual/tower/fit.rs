@@ -5,7 +5,7 @@ use nalgebra::DMatrix;
 
 use super::data::TowerRow;
 use super::features::{curve, features};
-use super::spec::{TowerFit, TowerSpec};
+use super::spec::{DeclaredRefit, TowerFit, TowerSpec};
 use crate::fit::lm::{jacobian, minimize, LmOptions, Problem};
 use crate::residual::effects::Effect;
 use crate::residual::select::BlockOwner;
@@ -104,7 +104,10 @@ pub(super) fn all_uses(n: usize) -> Vec<(usize, [bool; 4])> {
 }
 
 /// Starting vectors of `spec` from the current fit `cur` (its shared values kept, the new effect's
-/// multi-starts inserted, coefficients from `cur` or 0).
+/// multi-starts inserted, coefficients from `cur` or 0). A first-phase stiffness factor new to the
+/// model starts at 0.5, 0.7 and 1 (Table 2's bilinear `k1` is 0.67 to 1 of its linear `k`), times
+/// each of the effect's starts; `bottoming`'s stiffness jump `dk` is then restated about that `k1`,
+/// so that each start keeps the effect's own second stiffness `k2`.
 pub(super) fn starts_for(
     spec: &TowerSpec,
     cur: &TowerFit,
@@ -117,14 +120,35 @@ pub(super) fn starts_for(
         Some(e) if !e.is_measurement() => e.starts(w1, dmax),
         _ => vec![vec![]],
     };
-    new_starts
+    let declared_starts: Vec<Vec<f64>> = match spec.refit_declared {
+        DeclaredRefit::FirstStiffness if cur.spec.refit_declared == DeclaredRefit::Fixed => {
+            [0.5, 0.7, 1.0].iter().map(|&f| vec![f]).collect()
+        }
+        r => vec![vec![1.0; r.n_factors()]],
+    };
+    // bottoming with the first-phase stiffness free: from a mild kink to a stop (the features are
+    // turn times and depths, whose chi2 is rugged in the jump)
+    let new_starts: Vec<Vec<f64>> = match (new.first(), declared_starts.first().map(Vec::len)) {
+        (Some(Effect::Bottoming), Some(1)) => new_starts
+            .iter()
+            .flat_map(|ns| [ns[0], 4.0 * ns[0] + 3.0, 15.0 * ns[0] + 14.0].map(|dk| vec![dk, ns[1]]))
+            .collect(),
+        _ => new_starts,
+    };
+    let (layout, cur_layout) = (spec.layout(n_rows), cur.spec.layout(n_rows));
+    declared_starts
         .iter()
-        .map(|ns| {
-            // every block: the current fit's values when it has the block, else unit factors, the
-            // new effect's start (physical) or zero coefficients (measurement)
-            spec.layout(n_rows).carry(&cur.spec.layout(n_rows), &cur.p, |b| match b.owner {
-                BlockOwner::Declared => vec![1.0; b.len],
+        .flat_map(|ds| new_starts.iter().map(move |ns| (ds, ns)))
+        .map(|(ds, ns)| {
+            // every block: the current fit's values when it has the block, else the declared
+            // factors' start, the new effect's start (physical) or zero coefficients (measurement)
+            layout.carry(&cur_layout, &cur.p, |b| match b.owner {
+                BlockOwner::Declared => ds.clone(),
                 BlockOwner::Effect(_) if b.per_row => vec![0.0; b.len],
+                BlockOwner::Effect(Effect::Bottoming) if ds.len() == 1 => {
+                    // k2 / k = (1 + dk) f_k1 held at the effect's start
+                    vec![(1.0 + ns[0]) / ds[0] - 1.0, ns[1]]
+                }
                 BlockOwner::Effect(_) => ns.clone(),
             })
         })

@@ -54,7 +54,7 @@ pub use onset::{onset_reference, OnsetReference};
 pub use report::{
     FeatureMiss, TowerCandidate, TowerErrors, TowerHeldOutSummary, TowerReport, TowerRowReport,
 };
-pub use spec::{TowerFit, TowerSpec};
+pub use spec::{DeclaredRefit, TowerFit, TowerSpec};
 
 use data::RESOLUTION;
 use fit::{fit_spec, weighted_residuals};
@@ -146,7 +146,7 @@ pub fn run_tower_loop(rows: &[TowerRow], o: &TowerOptions) -> Result<TowerReport
     if second_only {
         notes.push("held-out summary scored on the second-turn features (the final model has per-row coefficients, fitted on each held-out row's first turn)".into());
     }
-    let refit_spec = TowerSpec { effects: vec![], refit_declared: true };
+    let refit_spec = TowerSpec { effects: vec![], refit_declared: DeclaredRefit::All };
     let refit = fit_spec(rows, &refit_spec, sigma, &baseline, w1);
     let refit_err = errors(rows, &refit, sigma);
     let obs: Vec<[f64; 4]> = rows.iter().map(|r| r.obs).collect();

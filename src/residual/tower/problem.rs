@@ -3,7 +3,7 @@
 use super::data::{TowerOptions, TowerRow};
 use super::fit::{coefficients, fit_spec, wald_t, weighted_residuals};
 use super::heldout::{heldout, HeldOutFeatures};
-use super::spec::{TowerFit, TowerSpec};
+use super::spec::TowerFit;
 use crate::residual::diagnose::chi2_sf;
 use crate::residual::effects::Effect;
 use crate::residual::gates::Significance;
@@ -48,12 +48,11 @@ impl SelectionProblem for TowerProblem<'_> {
     fn refit(&self, current: &TowerFit, e: Effect, k: usize) -> Refit<TowerFit, Vec<f64>> {
         let (rows, sigma) = (self.rows, self.sigma);
         let n = rows.len();
-        let mut effects = current.spec.effects.clone();
-        effects.push(e);
-        effects.sort();
-        let spec = TowerSpec { effects, refit_declared: false };
+        let spec = current.spec.with(e);
         let f = fit_spec(rows, &spec, sigma, current, self.w1);
-        let q = if e.is_measurement() { n } else { e.param_names().len() };
+        // the parameters the candidate adds (a measurement effect: one per row; bottoming: its two
+        // and the first-phase stiffness)
+        let q = spec.n_params(n) - current.spec.n_params(n);
         let d = current.chi2 - f.chi2;
         let sig = Significance {
             lr: d,
@@ -63,7 +62,13 @@ impl SelectionProblem for TowerProblem<'_> {
             delta_bic: -d + q as f64 * ((4 * n) as f64).ln(),
         };
         let wald = (!e.is_measurement() && e != Effect::Separation).then(|| wald_t(rows, &f, e, sigma));
-        let params = coefficients(&f, e, n);
+        // with the first-phase stiffness newly freed (bottoming), its factor leads the parameters
+        let mut params: Vec<f64> = if spec.refit_declared != current.spec.refit_declared {
+            f.p[f.spec.layout(n).declared()].to_vec()
+        } else {
+            vec![]
+        };
+        params.extend(coefficients(&f, e, n));
         Refit { effect: e, fit: f, significance: sig, wald_t: wald, detail: params }
     }
 

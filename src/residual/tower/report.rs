@@ -24,7 +24,8 @@ pub struct TowerCandidate {
     pub wald_t: Option<f64>,
     /// Held-out displacement RMS before / after \[m\] (on the same held-out features).
     pub heldout_m: Option<(f64, f64)>,
-    /// Parameters of the refit (shared physical parameters; per-row coefficients for measurement effects).
+    /// Parameters of the refit (shared physical parameters; per-row coefficients for measurement effects;
+    /// `bottoming` on a linear set: the first-phase stiffness factor, then `dk` and `dbot` \[m\]).
     pub params: Vec<f64>,
     /// First failed gate (`None`: passed).
     pub failed_gate: Option<Gate>,

@@ -8,26 +8,65 @@ use crate::residual::augmented::{AugmentedModel, PhysParams};
 use crate::residual::effects::Effect;
 use crate::residual::select::{BlockOwner, ParamLayout};
 
+/// Which declared (Table 2) parameters a tower model refits, as shared multiplicative factors.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DeclaredRefit {
+    /// None: Table 2's values (every candidate of the loop).
+    Fixed,
+    /// The first-phase stiffness only (`k`, or `k1` of a bilinear set): with `bottoming` on a linear
+    /// set, the spring becomes the paper's bilinear spring with all three of its parameters (`k1`,
+    /// `k2`, `Dbot`) free and the damping ratio kept, as Table 2's linear and bilinear rows share it.
+    FirstStiffness,
+    /// All four: `k1`, `k2`, `Dbot`, `zeta` (the reference refit, not a candidate).
+    All,
+}
+
+impl DeclaredRefit {
+    /// Number of factors in the parameter vector.
+    pub fn n_factors(self) -> usize {
+        match self {
+            DeclaredRefit::Fixed => 0,
+            DeclaredRefit::FirstStiffness => 1,
+            DeclaredRefit::All => 4,
+        }
+    }
+}
+
 /// A model of the tower loop: declared model (optionally with shared factors on its parameters) plus
-/// effects. Parameter vector: `[factors k1, k2, Dbot, zeta]` (when `refit_declared`), the physical
-/// effects' parameters in library order, then one coefficient per row for each measurement effect.
+/// effects. Parameter vector: the declared factors of [`DeclaredRefit`] (`[k1]` or `[k1, k2, Dbot,
+/// zeta]`), the physical effects' parameters in library order, then one coefficient per row for each
+/// measurement effect.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TowerSpec {
     /// Effects in the model, library order.
     pub effects: Vec<Effect>,
-    /// Refit the declared parameters (shared multiplicative factors).
-    pub refit_declared: bool,
+    /// Which declared parameters are refit (shared multiplicative factors).
+    pub refit_declared: DeclaredRefit,
 }
 
 impl TowerSpec {
     pub(super) fn measurement(&self) -> Vec<Effect> {
         self.effects.iter().copied().filter(|e| e.is_measurement()).collect()
     }
-    /// Where each block of the parameter vector lives for `n_rows` rows: the declared factors (when
+    /// The spec of the current model `self` plus effect `e` (a candidate of the loop): `bottoming`
+    /// also frees the first-phase stiffness ([`DeclaredRefit::FirstStiffness`]).
+    pub fn with(&self, e: Effect) -> TowerSpec {
+        let mut effects = self.effects.clone();
+        effects.push(e);
+        effects.sort();
+        let refit_declared = match (e, self.refit_declared) {
+            (Effect::Bottoming, DeclaredRefit::Fixed) => DeclaredRefit::FirstStiffness,
+            (_, r) => r,
+        };
+        TowerSpec { effects, refit_declared }
+    }
+
+    /// Where each block of the parameter vector lives for `n_rows` rows: the declared factors (of
     /// `refit_declared`), the physical effects' shared parameters, then each measurement effect's
     /// per-row coefficients.
     pub fn layout(&self, n_rows: usize) -> ParamLayout {
-        ParamLayout::new(4 * self.refit_declared as usize, &self.effects, Some(n_rows))
+        ParamLayout::new(self.refit_declared.n_factors(), &self.effects, Some(n_rows))
     }
 
     /// Number of parameters for `n_rows` rows.
@@ -72,15 +111,18 @@ impl TowerSpec {
         let layout = self.layout(n_rows);
         let mut base = row.model;
         let f = &p[layout.declared()];
+        // factors not in the vector stay 1
+        let factor = |j: usize| f.get(j).copied().unwrap_or(1.0);
         if !f.is_empty() {
             match base.spring {
                 Spring::Bilinear { k1, k2, dbot } => {
-                    base.spring = Spring::Bilinear { k1: k1 * f[0], k2: k2 * f[1], dbot: dbot * f[2] }
+                    base.spring =
+                        Spring::Bilinear { k1: k1 * factor(0), k2: k2 * factor(1), dbot: dbot * factor(2) }
                 }
                 // a linear set has one stiffness: the k2 and Dbot factors do not enter
-                Spring::Linear { k } => base.spring = Spring::Linear { k: k * f[0] },
+                Spring::Linear { k } => base.spring = Spring::Linear { k: k * factor(0) },
             }
-            base.damping_ratio *= f[3];
+            base.damping_ratio *= factor(3);
         }
         let mut phys = PhysParams::default();
         let mut coefs = Vec::new();
@@ -119,6 +161,10 @@ pub struct TowerFit {
 impl TowerFit {
     /// The declared model alone (Table 2 parameters, no effect, nothing to fit).
     pub(super) fn declared() -> Self {
-        TowerFit { spec: TowerSpec { effects: vec![], refit_declared: false }, p: vec![], chi2: f64::NAN }
+        TowerFit {
+            spec: TowerSpec { effects: vec![], refit_declared: DeclaredRefit::Fixed },
+            p: vec![],
+            chi2: f64::NAN,
+        }
     }
 }
