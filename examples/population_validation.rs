@@ -166,21 +166,21 @@ fn main() -> egress::Result<()> {
         }
     }
 
-    let mut csv = String::from("occupant,description,pulse,weight[lb],stature[in],peak_cg_compression[in],fit_end[s],linear_k[lb/in],linear_c[-],linear_rms[in],k1[lb/in],k2[lb/in],dbot[in],bilinear_c[-],bilinear_rms[in],settle\n");
+    let mut csv = String::from("occupant,description,pulse,weight[lb],stature[in],peak_cg_compression[in],fit_end[s],linear_k[lb/in],linear_c[-],linear_rms[in],k1[lb/in],k2[lb/in],dbot[in],bilinear_c[-],bilinear_rms[in],linear_identifiable,bilinear_identifiable,settle\n");
     let mut md = String::from("| occupant | pulse | weight [lb] | stature [in] | peak [in] | fit to [s] | linear k [lb/in] | linear c | RMS [in] | k1 [lb/in] | k2 [lb/in] | Dbot [in] | c | RMS [in] | settle |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (f, _, _, i) in &runs {
         let (name, desc) = POPULATION[*i];
         let a = parse_name(name).expect("population name")?;
         writeln!(
             csv,
-            "{name},\"{desc}\",\"{}\",{:.2},{:.2},{:.3},{:.3},{:.0},{:.3},{:.3},{:.0},{:.0},{:.3},{:.3},{:.3},\"{}\"",
-            f.pulse, f.weight_lb, a.stature_in, f.peak_in, f.fit_end_s, f.linear.0, f.linear.1, f.linear.2, f.bilinear.0, f.bilinear.1, f.bilinear.2, f.bilinear.3, f.bilinear.4, f.settle
+            "{name},\"{desc}\",\"{}\",{:.2},{:.2},{:.3},{:.3},{:.0},{:.3},{:.3},{:.0},{:.0},{:.3},{:.3},{:.3},{},{},\"{}\"",
+            f.pulse, f.weight_lb, a.stature_in, f.peak_in, f.fit_end_s, f.linear.0, f.linear.1, f.linear.2, f.bilinear.0, f.bilinear.1, f.bilinear.2, f.bilinear.3, f.bilinear.4, f.identifiable[0], f.identifiable[1], f.settle
         )
         .ok();
         writeln!(
             md,
-            "| {name} | {} | {:.1} | {:.1} | {:.2} | {:.3} | {:.0} | {:.2} | {:.3} | {:.0} | {:.0} | {:.2} | {:.2} | {:.3} | {} |",
-            f.pulse, f.weight_lb, a.stature_in, f.peak_in, f.fit_end_s, f.linear.0, f.linear.1, f.linear.2, f.bilinear.0, f.bilinear.1, f.bilinear.2, f.bilinear.3, f.bilinear.4, f.settle
+            "| {name} | {} | {:.1} | {:.1} | {:.2} | {:.3} | {:.0}{} | {:.2} | {:.3} | {:.0}{} | {:.0} | {:.2} | {:.2} | {:.3} | {} |",
+            f.pulse, f.weight_lb, a.stature_in, f.peak_in, f.fit_end_s, f.linear.0, f.mark(0), f.linear.1, f.linear.2, f.bilinear.0, f.mark(1), f.bilinear.1, f.bilinear.2, f.bilinear.3, f.bilinear.4, f.settle
         )
         .ok();
     }
@@ -195,7 +195,7 @@ fn main() -> egress::Result<()> {
             Spring::Bilinear { k1, k2, dbot } => (k1 / LBF_PER_IN, k2 / LBF_PER_IN, dbot / INCH),
             _ => (f64::NAN, f64::NAN, f64::NAN),
         };
-        writeln!(csv, "paper Table 2 {},\"Calspan Simulator human\",\"-\",{w:.0},,,,{k:.0},{:.2},,{k1:.0},{k2:.0},{dbot:.2},{:.2},,", c.id, c.linear.damping_ratio, c.bilinear.damping_ratio).ok();
+        writeln!(csv, "paper Table 2 {},\"Calspan Simulator human\",\"-\",{w:.0},,,,{k:.0},{:.2},,{k1:.0},{k2:.0},{dbot:.2},{:.2},,,,", c.id, c.linear.damping_ratio, c.bilinear.damping_ratio).ok();
         writeln!(md, "| paper Table 2 {} | Calspan Simulator (human) | {w:.0} | - | - | - | {k:.0} | {:.2} | - | {k1:.0} | {k2:.0} | {dbot:.2} | {:.2} | - | - |", c.id, c.linear.damping_ratio, c.bilinear.damping_ratio).ok();
         paper_k.0.push(w);
         paper_k.1.push(k);

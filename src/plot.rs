@@ -89,7 +89,14 @@ fn draw_on<DB: DrawingBackend>(
     c: &Chart,
 ) -> std::result::Result<(), String> {
     let (x0, x1) = range(c.lines.iter().flat_map(|l| l.x.iter().copied()));
-    let (y0, y1) = range(c.lines.iter().flat_map(|l| l.y.iter().copied()));
+    let (mut y0, mut y1) = range(c.lines.iter().flat_map(|l| l.y.iter().copied()));
+    // a scatter chart keeps its top band free for the legend, so that no point hides behind it, and
+    // room below its lowest marker
+    let scatter = c.lines.iter().all(|l| l.points);
+    if scatter {
+        let h = y1 - y0;
+        (y0, y1) = (y0 - 0.05 * h, y1 + 0.35 * h);
+    }
     let mut ch = ChartBuilder::on(area)
         .caption(&c.title, ("sans-serif", 20))
         .margin(10)
@@ -138,7 +145,7 @@ fn draw_on<DB: DrawingBackend>(
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .label_font(("sans-serif", 13))
-        .position(SeriesLabelPosition::LowerRight)
+        .position(if scatter { SeriesLabelPosition::UpperRight } else { SeriesLabelPosition::LowerRight })
         .draw()
         .map_err(|e| e.to_string())?;
     Ok(())

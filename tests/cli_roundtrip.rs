@@ -91,16 +91,26 @@ fn simulate_writes_the_contract_that_fit_reads() {
             .unwrap_or_else(|| panic!("no column {c}"));
         assert_eq!(e["cfc"], class, "{c}");
     }
-    let json = egress(&[
-        "fit",
-        dir.join("cg.csv").to_str().unwrap(),
-        "--model",
-        "linear",
-        "--mass-kg",
-        "78.72",
-        "--json",
-    ]);
-    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    // the ACES II run's C.G. moves away from the pan along the rail, which no lumped spring driven by
+    // the rail acceleration does: `fit` reads every sample of the contract and says the fit is not
+    // identifiable (exit 1, the report on stdout), the stiffness on its search bound
+    let out = Command::new(env!("CARGO_BIN_EXE_egress"))
+        .args([
+            "fit",
+            dir.join("cg.csv").to_str().unwrap(),
+            "--model",
+            "linear",
+            "--mass-kg",
+            "78.72",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["model"], "linear");
-    assert!(v["params"]["k_N_per_m"].as_f64().unwrap() > 0.0);
+    let rows = std::fs::read_to_string(dir.join("cg.csv")).unwrap().lines().skip(1).count();
+    assert_eq!(v["n_samples"].as_u64().unwrap() as usize, rows);
+    assert_eq!(v["identifiable"], false);
+    assert!(v["identifiability"].as_str().unwrap().contains("k_N_per_m"), "{}", v["identifiability"]);
 }

@@ -109,6 +109,40 @@ fn fits_the_data_cannot_determine_exit_1_with_the_reason() {
     let (rc, err) = egress(&d, &["fit", "three.csv", "--model", "linear", "--weight-lb", "145"]);
     assert_eq!(rc, 1, "{err}");
     assert!(err.contains("3 samples for 2 parameters"), "{err}");
+    // known truth outside the search box: a spring 3x stiffer than the fitter's largest k (1e7 N/m),
+    // noise-free; the best fit sits on the bound with a narrow interval, and the box sets it, not the
+    // data (the ACES II run along its rail, whose C.G. moves away from the pan, ends there too; before
+    // session 7 such a fit was reported identifiable)
+    use egress::lumped::{simulate, DampingMode, LumpedModel, Spring};
+    let mass_kg = 145.0 * egress::units::LB_MASS;
+    let stiff = LumpedModel {
+        mass_kg,
+        spring: Spring::Linear { k: 3e7 },
+        damping_ratio: 0.2,
+        damping: DampingMode::RatioEachPhase,
+    };
+    let time_s: Vec<f64> = (0..2000).map(|i| i as f64 * 1e-4).collect();
+    let accel: Vec<f64> = time_s.iter().map(|t| 98.0665 * (std::f64::consts::PI * t / 0.2).sin()).collect();
+    let r = simulate("stiff", &stiff, &time_s, &accel).unwrap();
+    let csv: String = std::iter::once("time[s],seat_accel[g],cg_disp[m]\n".to_string())
+        .chain(
+            time_s
+                .iter()
+                .zip(&accel)
+                .zip(&r.cg_disp_m)
+                .map(|((t, a), x)| format!("{t},{},{x}\n", a / 9.80665)),
+        )
+        .collect();
+    std::fs::write(d.join("stiff.csv"), csv).unwrap();
+    let (rc, err) =
+        egress(&d, &["fit", "stiff.csv", "--model", "linear", "--weight-lb", "145", "--params-out", "a.ron"]);
+    assert_eq!(rc, 1, "{err}");
+    assert!(
+        err.contains("not identifiable") && err.contains("k_N_per_m = 1.0000e7 sits on a bound"),
+        "{err}"
+    );
+    assert!(!err.contains("has no information"), "the interval alone would not have caught it: {err}");
+    assert!(!d.join("a.ron").exists());
 }
 
 #[test]

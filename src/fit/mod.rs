@@ -306,6 +306,17 @@ fn build_report(
                 "{} = {v:e} sits on a bound of the search box; its interval is not reliable",
                 names[j]
             ));
+            // a spring parameter on its bound is set by the box, not by the data (e.g. the stiffest
+            // spring allowed when the C.G. does not compress as a spring driven by the seat would);
+            // the damping ratio may rest on 0 legitimately, and a bottoming distance at the largest
+            // compression has its own reason below
+            let dbot_at_dmax = prob.kind == ModelKind::Bilinear && j == 2 && v >= 0.999 * dmax;
+            if j + 1 < p && !dbot_at_dmax {
+                unidentified.push(format!(
+                    "{} = {v:.4e} sits on a bound of its search range {:.3e} .. {:.3e}: the box sets it, not the data",
+                    names[j], lo[j], hi[j]
+                ));
+            }
         }
         params.insert(names[j].to_string(), v);
         params_paper.insert(pn.to_string(), v / ps);

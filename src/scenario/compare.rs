@@ -299,6 +299,15 @@ impl Comparison {
         for e in &self.errors {
             s.push_str(&format!("| {} |\n", cells(e, Some([0, 0, 2, 3, 0, 2, 2, 2, 1])).join(" | ")));
         }
+        // a fit the data do not determine says so under the table, with the fitter's reason
+        for (name, f) in [("linear", &self.linear), ("bilinear", &self.bilinear)] {
+            if !f.identifiable {
+                s.push_str(&format!(
+                    "\nThe fitted {name} model is not identifiable: {}.\n",
+                    f.identifiability
+                ));
+            }
+        }
         s
     }
 

@@ -37,8 +37,22 @@ pub struct FittedRun {
     pub linear: (f64, f64, f64),
     /// Bilinear fit: k1, k2 [lb/in], Dbot \[in\], c [-], RMS error \[in\].
     pub bilinear: (f64, f64, f64, f64, f64),
+    /// Whether the linear and the bilinear fit are identifiable (`fit::FitReport::identifiable`).
+    pub identifiable: [bool; 2],
     /// The settle's verdict (the validation runs go on when it did not reach rest).
     pub settle: String,
+}
+
+impl FittedRun {
+    /// The tables' mark after the stiffness of fit `model` (0 linear, 1 bilinear) that the data do
+    /// not determine.
+    pub fn mark(&self, model: usize) -> &'static str {
+        if self.identifiable[model] {
+            ""
+        } else {
+            " (not identifiable)"
+        }
+    }
 }
 
 /// Hybrid III on one Table 1 pulse.
@@ -107,6 +121,7 @@ pub fn fitted(spec: &ScenarioSpec, label: &str) -> Result<(FittedRun, Vec<f64>, 
                 p(&b, "damping_ratio"),
                 b.rms_error_m / INCH,
             ),
+            identifiable: [l.identifiable, b.identifiable],
             settle: s.settle.verdict.clone(),
         },
         s.record.time_s.clone(),
@@ -234,8 +249,8 @@ pub fn markdown(r: &Report) -> String {
     s.push_str("\n## Lumped fits of the multibody C.G. (egress fit), beside the paper's Table 2 human rows\n\n| occupant | pulse | weight [lb] | peak [in] | fit to [s] | linear k [lb/in] | linear c | RMS [in] | k1 [lb/in] | k2 [lb/in] | Dbot [in] | c | RMS [in] | settle |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for f in &r.fits {
         s.push_str(&format!(
-            "| {} | {} | {:.1} | {:.2} | {:.3} | {:.0} | {:.2} | {:.3} | {:.0} | {:.0} | {:.2} | {:.2} | {:.3} | {} |\n",
-            f.occupant, f.pulse, f.weight_lb, f.peak_in, f.fit_end_s, f.linear.0, f.linear.1, f.linear.2, f.bilinear.0, f.bilinear.1, f.bilinear.2, f.bilinear.3, f.bilinear.4, f.settle
+            "| {} | {} | {:.1} | {:.2} | {:.3} | {:.0}{} | {:.2} | {:.3} | {:.0}{} | {:.0} | {:.2} | {:.2} | {:.3} | {} |\n",
+            f.occupant, f.pulse, f.weight_lb, f.peak_in, f.fit_end_s, f.linear.0, f.mark(0), f.linear.1, f.linear.2, f.bilinear.0, f.mark(1), f.bilinear.1, f.bilinear.2, f.bilinear.3, f.bilinear.4, f.settle
         ));
     }
     s.push_str("| paper: sim F18ECQK | Calspan Simulator | 175 | - | - | 1000 | 0.95 | - | 1000 | 1150 | 1.25 | 0.95 | - | - |\n| paper: sim AV8BEWL | Calspan Simulator | 225 | - | - | 1150 | 0.75 | - | 1000 | 1250 | 1.00 | 0.95 | - | - |\n| paper: sim F14KDJF | Calspan Simulator | 225 | - | - | 1000 | 0.95 | - | 750 | 1000 | 1.00 | 0.95 | - | - |\n| paper: sim A4KPAQD | Calspan Simulator | 225 | - | - | 1000 | 0.95 | - | 750 | 1000 | 0.75 | 0.95 | - | - |\n");

@@ -74,6 +74,15 @@ pub fn draw_summary(summary: &str, path: &Path) -> Result<()> {
             2 + i,
         ));
     }
+    // a panel of fits none of which is identifiable says so (else it is just empty)
+    let none_identifiable = |lines: &[Line]| lines.iter().take(2).all(|l| l.y.iter().all(|y| !y.is_finite()));
+    let none = none_identifiable(&stiffness);
+    let fits_title = if none {
+        "lumped fits: none identifiable in this sweep; Table 2's human rows"
+    } else {
+        "identifiable lumped fits over the fit window (pulse start to thrust end + 20 ms) and Table 2"
+    };
+    let no_fit_note = if none { ": no identifiable fit" } else { "" };
     let charts = vec![
         Chart {
             title: format!("sweep: {} runs (failed runs left out)", rows.len()),
@@ -98,15 +107,13 @@ pub fn draw_summary(summary: &str, path: &Path) -> Result<()> {
             lines: vec![Line::points("head", x.clone(), col("head_accel[g]"), 0)],
         },
         Chart {
-            title:
-                "identifiable lumped fits over the fit window (pulse start to thrust end + 20 ms) and Table 2"
-                    .into(),
+            title: fits_title.into(),
             x_label: "run".into(),
             y_label: "stiffness [lb/in]".into(),
             lines: stiffness,
         },
         Chart {
-            title: "lumped fit error".into(),
+            title: format!("lumped fit error{no_fit_note}"),
             x_label: "run".into(),
             y_label: "RMS error over the window [mm]".into(),
             lines: vec![
