@@ -133,21 +133,21 @@ fn linear_baseline_names_bottoming() {
     let c = r
         .candidates
         .iter()
-        .find(|c| c.round == 1 && c.effect == "bottoming")
+        .find(|c| c.round == 1 && c.effect == Effect::Bottoming)
         .expect("bottoming is a candidate");
     assert_eq!(c.failed_gate, None, "{c:?}");
     let (before, after) = c.heldout_m.unwrap();
     assert!(after < before, "{before} -> {after}");
     // parameters: first-phase stiffness factor, dk, dbot [m]
     let dmax = rs.iter().fold(0.0f64, |m, x| m.max(-x.obs[1]));
-    let p = &c.params;
+    let p = &c.detail.params;
     assert!(p.len() == 3 && p[0] > 0.0 && p[1] > 0.0, "{p:?}");
     assert!(p[2] > 0.05 * dmax && p[2] < dmax, "{p:?}");
     assert!(r.accepted.contains(&"bottoming"), "{:?}", r.accepted);
     assert!(r.heldout.after_m < r.heldout.before_m);
     // the bilinear baseline never offers it
     let rb = run_tower_loop(&rows(&TowerOptions::default()).unwrap(), &TowerOptions::default()).unwrap();
-    assert!(rb.candidates.iter().all(|c| c.effect != "bottoming"));
+    assert!(rb.candidates.iter().all(|c| c.effect != Effect::Bottoming));
 }
 
 /// Known truth for the linear baseline: synthetic Table 1 features from Table 2's *bilinear* models

@@ -104,12 +104,12 @@ pub fn markdown(r: &TowerReport) -> String {
     for c in &r.candidates {
         let g = &c.significance;
         let ho = c.heldout_m.map_or("-".into(), |(b, a)| format!("{:.3} / {:.3}", b / INCH, a / INCH));
-        let params: Vec<String> = c.params.iter().map(|v| format!("{v:.3e}")).collect();
+        let params: Vec<String> = c.detail.params.iter().map(|v| format!("{v:.3e}")).collect();
         let _ = writeln!(
             s,
             "| {} | {} | {:.1} | {} | {:.1e} | {:.1e} | {:.1} | {} | {} | {} | {} |",
             c.round,
-            c.effect,
+            c.effect.name(),
             g.lr,
             g.df,
             g.p_value,

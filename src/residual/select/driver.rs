@@ -106,8 +106,9 @@ pub struct DriverOptions {
     pub order: RecordOrder,
 }
 
-/// One candidate's evaluation in one round (serialized without its loop-specific detail: the curve
-/// loop's report records it as it is, `curve::Candidate`).
+/// One candidate's evaluation in one round, as both loops' reports record it (`curve::Candidate`,
+/// `tower::TowerCandidate`): the loop's detail is serialized flattened in place (the curve loop's
+/// `()` adds no field; the tower loop's adds `params`).
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct Evaluation<D> {
     /// The effect.
@@ -120,11 +121,11 @@ pub struct Evaluation<D> {
     pub wald_t: Option<f64>,
     /// Held-out error before / after when evaluated.
     pub heldout_m: Option<(f64, f64)>,
+    /// The loop's detail of the refit.
+    #[serde(flatten)]
+    pub detail: D,
     /// First failed gate (None: passed).
     pub failed_gate: Option<Gate>,
-    /// The loop's detail of the refit.
-    #[serde(skip)]
-    pub detail: D,
 }
 
 /// The outcome of forward selection.

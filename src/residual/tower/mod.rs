@@ -52,7 +52,7 @@ pub use fit::predictions;
 pub use heldout::HeldOutFeatures;
 pub use onset::{onset_reference, OnsetReference};
 pub use report::{
-    FeatureMiss, TowerCandidate, TowerErrors, TowerHeldOutSummary, TowerReport, TowerRowReport,
+    FeatureMiss, TowerCandidate, TowerErrors, TowerHeldOutSummary, TowerParams, TowerReport, TowerRowReport,
 };
 pub use spec::{DeclaredRefit, TowerFit, TowerSpec};
 
@@ -124,19 +124,7 @@ pub fn run_tower_loop(rows: &[TowerRow], o: &TowerOptions) -> Result<TowerReport
     let current = sel.current;
     let (accepted, ambiguous) = (sel.accepted, sel.ambiguous);
     notes.extend(sel.notes);
-    let candidates: Vec<TowerCandidate> = sel
-        .evaluations
-        .into_iter()
-        .map(|c| TowerCandidate {
-            effect: c.effect.name(),
-            round: c.round,
-            significance: c.significance,
-            wald_t: c.wald_t,
-            heldout_m: c.heldout_m,
-            params: c.detail,
-            failed_gate: c.failed_gate,
-        })
-        .collect();
+    let candidates: Vec<TowerCandidate> = sel.evaluations;
     let b_err = errors(rows, &baseline, sigma);
     let f_err = errors(rows, &current, sigma);
     let second_only = !current.spec.measurement().is_empty();

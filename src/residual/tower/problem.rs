@@ -3,6 +3,7 @@
 use super::data::{TowerOptions, TowerRow};
 use super::fit::{coefficients, fit_spec, wald_t, weighted_residuals};
 use super::heldout::{heldout, HeldOutFeatures};
+use super::report::TowerParams;
 use super::spec::TowerFit;
 use crate::residual::diagnose::chi2_sf;
 use crate::residual::effects::Effect;
@@ -29,7 +30,7 @@ pub(super) struct TowerProblem<'a> {
 impl SelectionProblem for TowerProblem<'_> {
     type Fit = TowerFit;
     /// The refit's parameters of the effect (shared physical parameters, or per-row coefficients).
-    type Detail = Vec<f64>;
+    type Detail = TowerParams;
 
     fn candidates(&self, current: &TowerFit) -> Vec<Effect> {
         self.o
@@ -45,7 +46,7 @@ impl SelectionProblem for TowerProblem<'_> {
         Ok(None)
     }
 
-    fn refit(&self, current: &TowerFit, e: Effect, k: usize) -> Refit<TowerFit, Vec<f64>> {
+    fn refit(&self, current: &TowerFit, e: Effect, k: usize) -> Refit<TowerFit, TowerParams> {
         let (rows, sigma) = (self.rows, self.sigma);
         let n = rows.len();
         let spec = current.spec.with(e);
@@ -69,10 +70,10 @@ impl SelectionProblem for TowerProblem<'_> {
             vec![]
         };
         params.extend(coefficients(&f, e, n));
-        Refit { effect: e, fit: f, significance: sig, wald_t: wald, detail: params }
+        Refit { effect: e, fit: f, significance: sig, wald_t: wald, detail: TowerParams { params } }
     }
 
-    fn heldout(&mut self, current: &TowerFit, c: &Refit<TowerFit, Vec<f64>>) -> (f64, f64) {
+    fn heldout(&mut self, current: &TowerFit, c: &Refit<TowerFit, TowerParams>) -> (f64, f64) {
         let (rows, sigma, w1) = (self.rows, self.sigma, self.w1);
         let second_only = c.effect.is_measurement() || !current.spec.measurement().is_empty();
         // the held-out features depend on the model (second turn only with per-row coefficients), so

@@ -8,28 +8,18 @@ use super::fit::predictions;
 use super::onset::OnsetReference;
 use super::spec::TowerFit;
 use crate::residual::diagnose::chi2_sf;
-use crate::residual::gates::{Gate, Significance};
-use crate::residual::select::Verdict;
+use crate::residual::select::{Evaluation, Verdict};
 
-/// One candidate evaluation.
+/// The tower loop's detail of a candidate's refit (serialized in place in [`TowerCandidate`]).
 #[derive(Debug, Clone, Serialize)]
-pub struct TowerCandidate {
-    /// Effect name.
-    pub effect: &'static str,
-    /// Round (1-based).
-    pub round: usize,
-    /// Significance numbers (the LR is `Delta chi2`).
-    pub significance: Significance,
-    /// Wald |t| of the physical amplitude.
-    pub wald_t: Option<f64>,
-    /// Held-out displacement RMS before / after \[m\] (on the same held-out features).
-    pub heldout_m: Option<(f64, f64)>,
+pub struct TowerParams {
     /// Parameters of the refit (shared physical parameters; per-row coefficients for measurement effects;
     /// `bottoming` on a linear set: the first-phase stiffness factor, then `dk` and `dbot` \[m\]).
     pub params: Vec<f64>,
-    /// First failed gate (`None`: passed).
-    pub failed_gate: Option<Gate>,
 }
+
+/// One candidate of the tower loop in one round: the driver's evaluation with the refit's parameters.
+pub type TowerCandidate = Evaluation<TowerParams>;
 
 /// Where the baseline misses: one feature.
 #[derive(Debug, Clone, Serialize)]
