@@ -30,7 +30,8 @@
 //!   - `bottoming` `[dk, dbot]` (linear baseline only): the seed paper's bilinear kink, the spring
 //!     stiffens from `k` to `k2 = k (1 + dk)` beyond the bottoming distance `dbot` (m), with the damping
 //!     of the declared damping mode in the bottomed phase (the linear model plus `bottoming` is the
-//!     bilinear model).
+//!     bilinear model: the curve loop refits `k` with it; the tower loop, whose declared parameters
+//!     stay at Table 2, frees the first-phase stiffness with it, `tower::DeclaredRefit`).
 //!
 //! `x` is compression (toward the pan, = -cg_disp), `v = x'`, `w1` the first-phase natural frequency.
 
