@@ -338,9 +338,26 @@ pub fn grid_load(
             if b_far < own_near - FRONT_MARGIN {
                 masks[row] &= !covered;
             } else if !(b_near > own_far + FRONT_MARGIN) {
-                // solve the rays over the span of the cells in question only
                 let open = mask & covered;
                 let (k0, k1) = mask_span(open);
+                // the same test over the span of the cells in question only: along a row both entry
+                // curves are convex in y (the windward arc of an ellipse), so over the span the
+                // blocker's largest entry and the own surface's largest are at its end cells. A
+                // ray that misses by round-off (NaN) fails both tests: decided cell by cell.
+                if k1 > k0 + 1 {
+                    let ends = [ys[k0], ys[k1]];
+                    let (mut e_b, mut e_o) = ([0.0; 2], [0.0; 2]);
+                    b.row_entries(x, &ends, &mut e_b);
+                    own.q.row_entries(x, &ends, &mut e_o);
+                    if e_b[0] < own_near - FRONT_MARGIN && e_b[1] < own_near - FRONT_MARGIN {
+                        masks[row] &= !open;
+                        continue;
+                    }
+                    if b_near > e_o[0] + FRONT_MARGIN && b_near > e_o[1] + FRONT_MARGIN {
+                        continue;
+                    }
+                }
+                // solve the rays over the span of the cells in question only
                 let s_own = own.solve(row, (k0, k1));
                 b.row_entries(x, &ys[k0..=k1], &mut s_blocker[k0..=k1]);
                 // a missed ray's NaN compares false: not shaded (cells outside `open`, whose entries
