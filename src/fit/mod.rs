@@ -285,6 +285,8 @@ fn build_report(
             vec![o.k_bounds.1, o.k_bounds.1, dmax, o.zeta_bounds.1],
         ),
     };
+    // the bottoming distance at the largest measured compression: k2 is not identifiable (below)
+    let dbot_at_dmax = prob.kind == ModelKind::Bilinear && full[2] >= 0.999 * dmax;
     let mut estimates = Vec::new();
     let mut params = BTreeMap::new();
     let mut params_paper = BTreeMap::new();
@@ -308,10 +310,10 @@ fn build_report(
             ));
             // a spring parameter on its bound is set by the box, not by the data (e.g. the stiffest
             // spring allowed when the C.G. does not compress as a spring driven by the seat would);
-            // the damping ratio may rest on 0 legitimately, and a bottoming distance at the largest
-            // compression has its own reason below
-            let dbot_at_dmax = prob.kind == ModelKind::Bilinear && j == 2 && v >= 0.999 * dmax;
-            if j + 1 < p && !dbot_at_dmax {
+            // the damping ratio (the last parameter of both models) may rest on 0 legitimately, and
+            // a bottoming distance at the largest compression has its own reason below
+            let spring_param = j + 1 < p;
+            if spring_param && !(j == 2 && dbot_at_dmax) {
                 unidentified.push(format!(
                     "{} = {v:.4e} sits on a bound of its search range {:.3e} .. {:.3e}: the box sets it, not the data",
                     names[j], lo[j], hi[j]
@@ -331,7 +333,7 @@ fn build_report(
             at_bound,
         });
     }
-    if prob.kind == ModelKind::Bilinear && full[2] >= 0.999 * dmax {
+    if dbot_at_dmax {
         notes.push("the bottoming distance is at the largest measured compression: k2 is not identifiable (the data never bottom out)".into());
         unidentified.push("k2 is not identifiable: the bottoming distance sits at the largest compression (the data never bottom out; fit the linear model)".into());
     }

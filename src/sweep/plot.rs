@@ -75,8 +75,7 @@ pub fn draw_summary(summary: &str, path: &Path) -> Result<()> {
         ));
     }
     // a panel of fits none of which is identifiable says so (else it is just empty)
-    let none_identifiable = |lines: &[Line]| lines.iter().take(2).all(|l| l.y.iter().all(|y| !y.is_finite()));
-    let none = none_identifiable(&stiffness);
+    let none = stiffness[..2].iter().all(|l| l.y.iter().all(|y| !y.is_finite()));
     let fits_title = if none {
         "lumped fits: none identifiable in this sweep; Table 2's human rows"
     } else {

@@ -5,7 +5,7 @@ use nalgebra::DMatrix;
 
 use super::data::TowerRow;
 use super::features::{curve, features};
-use super::spec::{DeclaredRefit, TowerFit, TowerSpec};
+use super::spec::{TowerFit, TowerSpec};
 use crate::fit::lm::{jacobian, minimize, LmOptions, Problem};
 use crate::residual::effects::Effect;
 use crate::residual::select::BlockOwner;
@@ -21,7 +21,12 @@ struct FeatureProblem<'a> {
     free: Vec<usize>,
 }
 
-impl FeatureProblem<'_> {
+impl<'a> FeatureProblem<'a> {
+    /// Every row and feature of `fit`, with the parameters `free` free.
+    fn all_rows(rows: &'a [TowerRow], fit: &'a TowerFit, sigma: [f64; 4], free: Vec<usize>) -> Self {
+        FeatureProblem { rows, spec: &fit.spec, sigma, uses: all_uses(rows.len()), full: fit.p.clone(), free }
+    }
+
     fn expand(&self, q: &[f64]) -> Vec<f64> {
         let mut p = self.full.clone();
         for (&j, &v) in self.free.iter().zip(q) {
@@ -120,20 +125,21 @@ pub(super) fn starts_for(
         Some(e) if !e.is_measurement() => e.starts(w1, dmax),
         _ => vec![vec![]],
     };
-    let declared_starts: Vec<Vec<f64>> = match spec.refit_declared {
-        DeclaredRefit::FirstStiffness if cur.spec.refit_declared == DeclaredRefit::Fixed => {
-            [0.5, 0.7, 1.0].iter().map(|&f| vec![f]).collect()
-        }
-        r => vec![vec![1.0; r.n_factors()]],
+    let frees_k1 = spec.frees_first_stiffness(&cur.spec);
+    let declared_starts: Vec<Vec<f64>> = if frees_k1 {
+        [0.5, 0.7, 1.0].iter().map(|&f| vec![f]).collect()
+    } else {
+        vec![vec![1.0; spec.refit_declared.n_factors()]]
     };
     // bottoming with the first-phase stiffness free: from a mild kink to a stop (the features are
     // turn times and depths, whose chi2 is rugged in the jump)
-    let new_starts: Vec<Vec<f64>> = match (new.first(), declared_starts.first().map(Vec::len)) {
-        (Some(Effect::Bottoming), Some(1)) => new_starts
+    let new_starts: Vec<Vec<f64>> = if frees_k1 {
+        new_starts
             .iter()
             .flat_map(|ns| [ns[0], 4.0 * ns[0] + 3.0, 15.0 * ns[0] + 14.0].map(|dk| vec![dk, ns[1]]))
-            .collect(),
-        _ => new_starts,
+            .collect()
+    } else {
+        new_starts
     };
     let (layout, cur_layout) = (spec.layout(n_rows), cur.spec.layout(n_rows));
     declared_starts
@@ -145,7 +151,7 @@ pub(super) fn starts_for(
             layout.carry(&cur_layout, &cur.p, |b| match b.owner {
                 BlockOwner::Declared => ds.clone(),
                 BlockOwner::Effect(_) if b.per_row => vec![0.0; b.len],
-                BlockOwner::Effect(Effect::Bottoming) if ds.len() == 1 => {
+                BlockOwner::Effect(Effect::Bottoming) if frees_k1 => {
                     // k2 / k = (1 + dk) f_k1 held at the effect's start
                     vec![(1.0 + ns[0]) / ds[0] - 1.0, ns[1]]
                 }
@@ -171,14 +177,7 @@ pub(super) fn fit_spec(
 
 /// Weighted residuals (all rows and features) of a fit.
 pub(super) fn weighted_residuals(rows: &[TowerRow], fit: &TowerFit, sigma: [f64; 4]) -> Vec<f64> {
-    let prob = FeatureProblem {
-        rows,
-        spec: &fit.spec,
-        sigma,
-        uses: all_uses(rows.len()),
-        full: fit.p.clone(),
-        free: vec![],
-    };
+    let prob = FeatureProblem::all_rows(rows, fit, sigma, vec![]);
     let mut r = vec![0.0; prob.n_residuals()];
     prob.residuals(&[], &mut r);
     r
@@ -205,14 +204,7 @@ pub(super) fn coefficients(f: &TowerFit, e: Effect, n: usize) -> Vec<f64> {
 pub(super) fn wald_t(rows: &[TowerRow], f: &TowerFit, e: Effect, sigma: [f64; 4]) -> f64 {
     let layout = f.spec.layout(rows.len());
     let free: Vec<usize> = (0..layout.n_shared()).collect();
-    let prob = FeatureProblem {
-        rows,
-        spec: &f.spec,
-        sigma,
-        uses: all_uses(rows.len()),
-        full: f.p.clone(),
-        free: free.clone(),
-    };
+    let prob = FeatureProblem::all_rows(rows, f, sigma, free.clone());
     let q: Vec<f64> = free.iter().map(|&j| f.p[j]).collect();
     let mut r = vec![0.0; prob.n_residuals()];
     prob.residuals(&q, &mut r);

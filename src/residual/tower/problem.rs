@@ -64,7 +64,7 @@ impl SelectionProblem for TowerProblem<'_> {
         };
         let wald = (!e.is_measurement() && e != Effect::Separation).then(|| wald_t(rows, &f, e, sigma));
         // with the first-phase stiffness newly freed (bottoming), its factor leads the parameters
-        let mut params: Vec<f64> = if spec.refit_declared != current.spec.refit_declared {
+        let mut params: Vec<f64> = if spec.frees_first_stiffness(&current.spec) {
             f.p[f.spec.layout(n).declared()].to_vec()
         } else {
             vec![]

@@ -62,6 +62,12 @@ impl TowerSpec {
         TowerSpec { effects, refit_declared }
     }
 
+    /// True when `self` refits the first-phase stiffness and `current` (the model it extends) does
+    /// not: the candidate `bottoming` on a linear set ([`Self::with`]).
+    pub fn frees_first_stiffness(&self, current: &TowerSpec) -> bool {
+        self.refit_declared == DeclaredRefit::FirstStiffness && current.refit_declared == DeclaredRefit::Fixed
+    }
+
     /// Where each block of the parameter vector lives for `n_rows` rows: the declared factors (of
     /// `refit_declared`), the physical effects' shared parameters, then each measurement effect's
     /// per-row coefficients.
