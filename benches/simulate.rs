@@ -7,6 +7,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use egress::multibody::run;
+use egress::multibody::world::World;
 use egress::scenario::{build, settle, ScenarioSpec};
 
 fn benches(c: &mut Criterion) {
@@ -25,6 +26,26 @@ fn benches(c: &mut Criterion) {
     sw.wind_every = 5;
     g.bench_function("aces2_gebod50m_0.5s_dt1e-4_impulse_wind_every5", |b| {
         b.iter(|| run(&settled.assembly, &sw).unwrap())
+    });
+    // the breakdown of the first figure (bench/peer/run.sh reports it): the same run without the
+    // windblast, and rapier's own step alone (the same bodies and joints, no egress force stage)
+    let mut calm = spec.clone();
+    calm.wind = false;
+    let (calm, _) = settle(&build(&calm, "bench").unwrap(), spec.settle_max_s).unwrap();
+    let mut sc_calm = calm.settings;
+    sc_calm.record_bodies = false;
+    g.bench_function("aces2_gebod50m_0.5s_dt1e-4_impulse_no_wind", |b| {
+        b.iter(|| run(&calm.assembly, &sc_calm).unwrap())
+    });
+    let steps = (s.duration_s / s.dt).round() as usize;
+    g.bench_function("rapier_step_only_gebod50m_5000_steps", |b| {
+        b.iter(|| {
+            let mut w = World::new(&settled.assembly, s.method, s.dt, s.pgs_iterations);
+            for _ in 0..steps {
+                w.step();
+            }
+            w
+        })
     });
     let mut sm = s;
     sm.method = egress::multibody::JointMethod::Multibody;

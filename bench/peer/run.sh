@@ -8,6 +8,10 @@ HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$(cd "$HERE/../.." && pwd)"
 BENCH_ID="aces2_gebod50m_0.5s_dt1e-4_impulse"
 EST="$ROOT/target/criterion/multibody/$BENCH_ID/new/estimates.json"
+# the breakdown of egress's figure: the same run without the windblast, and rapier's own step alone
+EST_CALM="$ROOT/target/criterion/multibody/${BENCH_ID}_no_wind/new/estimates.json"
+EST_RAPIER="$ROOT/target/criterion/multibody/rapier_step_only_gebod50m_5000_steps/new/estimates.json"
+FILTER="${BENCH_ID}\$|${BENCH_ID}_no_wind|rapier_step_only"
 PY="${PYTHON:-python3}"
 cd "$ROOT"
 
@@ -19,11 +23,13 @@ echo "== export the settled assembly" >&2
 cargo run -q --release --example export_assembly > "$HERE/assembly.json"
 
 LOAD_BEFORE_EGRESS="$(loadavg)"
-echo "== egress: cargo bench --bench simulate -- $BENCH_ID (load $LOAD_BEFORE_EGRESS)" >&2
+echo "== egress: cargo bench --bench simulate -- '$FILTER' (load $LOAD_BEFORE_EGRESS)" >&2
 MARK="$(mktemp)"; trap 'rm -f "$MARK"' EXIT
-cargo bench --bench simulate -- "$BENCH_ID" >&2
+cargo bench --bench simulate -- "$FILTER" >&2
 LOAD_AFTER_EGRESS="$(loadavg)"
-[ -n "$(find "$EST" -newer "$MARK" 2>/dev/null)" ] || { echo "no fresh criterion estimates: $EST" >&2; exit 1; }
+for f in "$EST" "$EST_CALM" "$EST_RAPIER"; do
+  [ -n "$(find "$f" -newer "$MARK" 2>/dev/null)" ] || { echo "no fresh criterion estimates: $f" >&2; exit 1; }
+done
 
 LOAD_BEFORE_MJ="$(loadavg)"
 echo "== MuJoCo (load $LOAD_BEFORE_MJ)" >&2
@@ -31,7 +37,7 @@ echo "== MuJoCo (load $LOAD_BEFORE_MJ)" >&2
 "$PY" "$HERE/mujoco_occupant.py" --belt limit > "$HERE/mujoco_limit.json"
 LOAD_AFTER_MJ="$(loadavg)"
 
-export EST HERE LOAD_BEFORE_EGRESS LOAD_AFTER_EGRESS LOAD_BEFORE_MJ LOAD_AFTER_MJ BENCH_ID
+export EST EST_CALM EST_RAPIER HERE LOAD_BEFORE_EGRESS LOAD_AFTER_EGRESS LOAD_BEFORE_MJ LOAD_AFTER_MJ BENCH_ID
 export RUSTC_V="$(rustc --version)" GIT_REV="$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)"
 export GIT_DIRTY="$(git -C "$ROOT" status --porcelain 2>/dev/null | grep -qv '^??' && echo ' (working tree has uncommitted changes)' || true)"
 export CPU="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')" NPROC="$(nproc)"
@@ -67,6 +73,25 @@ for r in rows:
     w("| " + " | ".join(r) + " |")
 w("")
 w(f"Ratio (MuJoCo spring belts / egress): {ms['best_total_s']*1e9/med_ns:.2f}.\n")
+calm = json.load(open(env["EST_CALM"]))["median"]["point_estimate"] / 1e6
+rapier = json.load(open(env["EST_RAPIER"]))["median"]["point_estimate"] / 1e6
+target = 0.5 * ms["best_total_s"] * 1e3
+w("## Where egress's time goes\n")
+w("Criterion medians of the same bench, same settled state (`benches/simulate.rs`):\n")
+w("| part | ms per 0.5 s | share |")
+w("|---|---:|---:|")
+for name, v in [
+    ("rapier's own step alone (the same bodies and impulse joints, no egress force stage)", rapier),
+    ("egress's force stages without the wind (contacts, belts, joint resistance, record, ...): "
+     "the run with `wind=false` minus rapier", calm - rapier),
+    ("the windblast (ATB's grid method on 15 allocations): the full run minus the run with `wind=false`", eg_ms - calm),
+]:
+    w(f"| {name} | {v:.1f} | {100 * v / eg_ms:.0f} % |")
+w(f"| the full run | {eg_ms:.1f} | 100 % |")
+w("")
+w(f"Half of MuJoCo's time is {target:.1f} ms. The run without the wind takes {calm:.1f} ms "
+  f"({calm / target:.2f}x that budget) and the windblast alone {eg_ms - calm:.1f} ms "
+  f"({(eg_ms - calm) / target:.2f}x); MuJoCo's model has neither the wind nor a moving seat.\n")
 w("## Conditions\n")
 w(f"- Machine: {env['CPU']}, {env['NPROC']} cores, shared with other work.")
 w(f"- Load average (1/5/15 min): before egress {env['LOAD_BEFORE_EGRESS']}, after {env['LOAD_AFTER_EGRESS']}; "

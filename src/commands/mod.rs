@@ -12,6 +12,7 @@ pub mod occupant_cmd;
 pub mod paper_cmd;
 pub mod pulse_input;
 pub mod reduce_cmd;
+pub mod scenario_args;
 pub mod seat_cmd;
 pub mod simulate_cmd;
 pub mod sweep_cmd;

@@ -4,6 +4,7 @@
 
 use std::path::PathBuf;
 
+use super::scenario_args::{OccupantArg, OverrideArgs};
 use crate::body::seat_report::seat_report;
 use crate::body::EjectionConfig;
 use crate::output::write_atomic;
@@ -36,9 +37,9 @@ pub enum SeatCommand {
 pub struct CheckArgs {
     /// Seat: a built-in name (aces2, tower) or a RON file.
     pub seat: String,
-    /// Occupant whose segment names the contacts must use.
-    #[arg(long, default_value = "gebod-50m")]
-    pub occupant: String,
+    /// The occupant whose segment names the contacts must use.
+    #[command(flatten)]
+    pub occupant: OccupantArg,
     /// Print the report as JSON instead of markdown.
     #[arg(long)]
     pub json: bool,
@@ -55,18 +56,12 @@ pub struct CheckArgs {
 pub struct PlotArgs {
     /// Seat: a built-in name (aces2, tower) or a RON file.
     pub seat: String,
-    /// Occupant drawn in it.
-    #[arg(long, default_value = "gebod-50m")]
-    pub occupant: String,
-    /// Scenario overrides, as `egress simulate --set` (e.g. `back_angle_deg=8`).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
-    /// Draw the initial posture (no 1 g settle).
-    #[arg(long)]
-    pub no_settle: bool,
-    /// Draw the settled posture even if the settle did not reach rest.
-    #[arg(long)]
-    pub allow_unsettled: bool,
+    /// The occupant drawn in it.
+    #[command(flatten)]
+    pub occupant: OccupantArg,
+    /// Its settle (`--no-settle`: the initial posture) and `--set` overrides (e.g. `back_angle_deg=8`).
+    #[command(flatten)]
+    pub overrides: OverrideArgs,
     /// Output picture (`.png` or `.svg`).
     #[arg(long, default_value = "seat.png")]
     pub out: PathBuf,
@@ -82,7 +77,7 @@ pub fn run(a: &SeatArgs) -> Result<()> {
 
 fn check(a: &CheckArgs) -> Result<()> {
     let seat = load_st(&a.seat)?;
-    let occ = load_occ(&a.occupant)?;
+    let occ = load_occ(a.occupant.name())?;
     let config = EjectionConfig::new(occ, seat)?;
     let rep = seat_report(&config.seat, &a.seat);
     let md = rep.markdown();
@@ -98,16 +93,11 @@ fn check(a: &CheckArgs) -> Result<()> {
 }
 
 fn plot(a: &PlotArgs) -> Result<()> {
-    let mut spec = ScenarioSpec::default_for(&a.occupant, &a.seat);
-    for kv in &a.set {
-        spec.set(kv)?;
-    }
-    if a.no_settle {
-        spec.settle_s = 0.0;
-    }
+    let mut spec = ScenarioSpec::default_for(a.occupant.name(), &a.seat);
+    a.overrides.apply(&mut spec)?;
     let sc0 = build(&spec, &a.seat)?;
     let (sc, st) = settle(&sc0, spec.settle_max_s)?;
-    st.require_rest(a.allow_unsettled || spec.allow_unsettled)?;
+    st.require_rest(spec.allow_unsettled)?;
     let settled = st.verdict.split(':').next().unwrap_or_default();
     let title = format!("{} with {} ({settled})", sc.config.seat.name, sc.config.occupant.name);
     draw_seat(&a.out, &picture(&sc), &title)?;

@@ -4,10 +4,10 @@
 use std::path::PathBuf;
 
 use super::fit_cmd::{print_table, ModelArg};
+use super::scenario_args::ScenarioArgs;
 use crate::atb::import::import_deck;
 use crate::fit::{fit, FitOptions, FitSeries, ModelKind};
 use crate::output::{user_path, write_atomic, write_json, RunDir};
-use crate::paper::pulse::TowerStats;
 use crate::plot::{draw, Chart, Line};
 use crate::ron_io::parse_ron;
 use crate::scenario::atb_channels::atb_channels;
@@ -15,7 +15,7 @@ use crate::scenario::channels::{channels, csv};
 use crate::scenario::compare::FitWindow;
 use crate::scenario::provenance::Provenance;
 use crate::scenario::simulate::peak;
-use crate::scenario::{simulate, Method, PulseChoice, ScenarioSpec, Simulation};
+use crate::scenario::{simulate, ScenarioSpec, Simulation, DEFAULT_OCCUPANT, DEFAULT_SEAT};
 use crate::testdata::cg_csv;
 use crate::units::{G, INCH};
 use crate::{Error, Result};
@@ -27,43 +27,6 @@ fn after_help() -> String {
         "Examples:\n  egress simulate\n  egress simulate --occupant atb-95m --seat tower --tower 15.5,45.5,0.170,0.169 --fit bilinear\n  egress simulate --set belt_slack_in=1.0 --set cushion_scale=0.5 --out out/whatif\n  egress simulate --scenario my_run.ron\n  egress simulate --atb validation/atb/decks/ejection.lin --out out/ejection\n  egress simulate --set pitch.H_deg=10 --allow-unsettled\n\n",
         crate::scenario::keys::help_text()
     )
-}
-
-/// The scenario flags `simulate`, `compare` and `sweep` share (each flag defined once, here).
-#[derive(clap::Args, Debug, Clone)]
-pub struct ScenarioArgs {
-    /// Occupant: gebod-50m, atb-95m, hybrid3-50m, or a RON file.
-    #[arg(long)]
-    pub occupant: Option<String>,
-    /// Seat: aces2, tower, or a RON file.
-    #[arg(long)]
-    pub seat: Option<String>,
-    /// Pulse CSV (`time[s]`, `seat_accel[g]`) along the seat's rail axis.
-    #[arg(long, conflicts_with = "tower")]
-    pub pulse: Option<PathBuf>,
-    /// Tower pulse from Table 1 statistics: peak \[g\], max velocity [ft/s], its time \[s\], thrust end \[s\].
-    #[arg(long, value_delimiter = ',')]
-    pub tower: Option<Vec<f64>>,
-    /// Time step \[s\].
-    #[arg(long)]
-    pub dt: Option<f64>,
-    /// Duration after the pulse start \[s\].
-    #[arg(long)]
-    pub duration: Option<f64>,
-    /// Joint method.
-    #[arg(long, value_parser = ["impulse", "multibody"])]
-    pub method: Option<String>,
-    /// Run the pulse even if the settle does not reach rest (the warning goes into the summary notes;
-    /// a sweep row's settle column says so).
-    #[arg(long)]
-    pub allow_unsettled: bool,
-    /// Skip the 1 g settle (settle_s = 0): start from the initial posture at rest.
-    #[arg(long)]
-    pub no_settle: bool,
-    /// Override any scenario value: `--set key=value` (repeatable; the keys are listed in
-    /// `egress simulate --help`; in a sweep, every run uses it).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
 }
 
 /// Arguments of `egress simulate`.
@@ -118,49 +81,11 @@ impl SimulateArgs {
                 let written = imported.write(&out_dir.join("deck"), &deck.display().to_string())?;
                 (imported.scenario(&written.occupant, &written.seat), user_path(&written.scenario))
             }
-            (None, None) => (ScenarioSpec::default_for("gebod-50m", "aces2"), "command line".to_string()),
-        };
-        if let Some(o) = &self.base.occupant {
-            spec.occupant = o.clone();
-        }
-        if let Some(s) = &self.base.seat {
-            spec.seat = s.clone();
-        }
-        if let Some(p) = &self.base.pulse {
-            spec.pulse = PulseChoice::Csv(p.display().to_string());
-        }
-        if let Some(v) = &self.base.tower {
-            if v.len() != 4 {
-                return Err(Error::input(
-                    "--tower",
-                    format!("needs 4 comma-separated numbers, got {}", v.len()),
-                ));
+            (None, None) => {
+                (ScenarioSpec::default_for(DEFAULT_OCCUPANT, DEFAULT_SEAT), "command line".to_string())
             }
-            spec.pulse = PulseChoice::Tower(TowerStats {
-                peak_g: v[0],
-                max_vel_ft_per_s: v[1],
-                t_max_vel_s: v[2],
-                t_thrust_end_s: v[3],
-            });
-        }
-        if let Some(d) = self.base.dt {
-            spec.dt_s = d;
-        }
-        if let Some(d) = self.base.duration {
-            spec.duration_s = d;
-        }
-        if let Some(m) = &self.base.method {
-            spec.method = if m == "multibody" { Method::Multibody } else { Method::Impulse };
-        }
-        if self.base.allow_unsettled {
-            spec.allow_unsettled = true;
-        }
-        if self.base.no_settle {
-            spec.settle_s = 0.0;
-        }
-        for kv in &self.base.set {
-            spec.set(kv)?;
-        }
+        };
+        self.base.apply(&mut spec)?;
         Ok((spec, src))
     }
 }
@@ -288,7 +213,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
             files.push((role, p));
         }
     }
-    s.summary.provenance = Some(Provenance::of(&spec, &files, &a.base.set)?);
+    s.summary.provenance = Some(Provenance::of(&spec, &files, &a.base.overrides.set)?);
     write_outputs(out.path(), &s)?;
     let fitted = match a.fit {
         Some(model) => {

@@ -4,7 +4,8 @@
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
-use super::simulate_cmd::{ScenarioArgs, SimulateArgs};
+use super::scenario_args::ScenarioArgs;
+use super::simulate_cmd::SimulateArgs;
 use crate::scenario::provenance::Provenance;
 use crate::sweep::design::{parse_vary, read_plan, Design, Shard};
 use crate::sweep::runner::{run_sweep, Sweep};
@@ -93,7 +94,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     if let Some(p) = &a.plan {
         files.push(("plan", p.clone()));
     }
-    let prov = Provenance::of(&base, &files, &a.base.set)?;
+    let prov = Provenance::of(&base, &files, &a.base.overrides.set)?;
     let shard = a.shard.as_deref().map(Shard::parse).transpose()?.unwrap_or(Shard::ALL);
     let sw = Sweep {
         base,
@@ -103,7 +104,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         shard,
         out: a.out.clone(),
         write_runs: a.runs,
-        set: a.base.set.clone(),
+        set: a.base.overrides.set.clone(),
         files,
     };
     let progress = std::io::stderr().is_terminal();

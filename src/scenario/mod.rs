@@ -21,4 +21,4 @@ pub mod validation;
 pub use build::{build, Scenario};
 pub use settle::{settle, settle_key, settle_with, Relaxation, SettleReport, SettleStats, Settled};
 pub use simulate::{simulate, simulate_settled, Simulation, Summary};
-pub use spec::{JointNeutral, Method, PulseChoice, ScenarioSpec};
+pub use spec::{JointNeutral, Method, PulseChoice, ScenarioSpec, DEFAULT_OCCUPANT, DEFAULT_SEAT};

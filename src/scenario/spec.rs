@@ -211,6 +211,11 @@ fn yes() -> bool {
     true
 }
 
+/// The default occupant (a built-in name): GEBOD 50th percentile male.
+pub const DEFAULT_OCCUPANT: &str = "gebod-50m";
+/// The default seat (a built-in name): ACES II on its deck pulse.
+pub const DEFAULT_SEAT: &str = "aces2";
+
 impl ScenarioSpec {
     /// The default run: GEBOD 50th male in the ACES II seat on its deck pulse.
     pub fn default_for(occupant: &str, seat: &str) -> Self {
