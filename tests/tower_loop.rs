@@ -25,6 +25,35 @@ fn synthetic(seed: u64, phys: PhysParams) -> Vec<TowerRow> {
     rs
 }
 
+/// The seeds whose loop names `effect`: accepted first, or in the ambiguous pair when nothing is
+/// accepted; the held-out displacement error must fall whenever it is named.
+fn identified(
+    effect: &str,
+    seeds: std::ops::Range<u64>,
+    o: &TowerOptions,
+    data: impl Fn(u64) -> Vec<TowerRow>,
+) -> usize {
+    let mut found = 0;
+    for seed in seeds {
+        let r = run_tower_loop(&data(seed), o).unwrap();
+        eprintln!(
+            "{effect} seed {seed}: verdict {} accepted {:?} ambiguous {:?} held-out {:.3} -> {:.3} in",
+            r.verdict,
+            r.accepted,
+            r.ambiguous,
+            r.heldout.before_m / INCH,
+            r.heldout.after_m / INCH
+        );
+        let hit =
+            r.accepted.first() == Some(&effect) || (r.accepted.is_empty() && r.ambiguous.contains(&effect));
+        if hit {
+            assert!(r.heldout.after_m < r.heldout.before_m, "seed {seed}: held-out error did not fall");
+        }
+        found += hit as usize;
+    }
+    found
+}
+
 /// Clean synthetic Table 1 (the declared model is the truth): something accepted in at most 2 of 20
 /// seeds, and at least 18 of 20 end `clean`.
 #[test]
@@ -52,24 +81,7 @@ fn stiffening_in_synthetic_table1_is_identified() {
     let o = TowerOptions::default();
     let mut phys = PhysParams::default();
     phys.set(Effect::Stiffening, &[1.0]);
-    let mut found = 0;
-    for seed in 100..110 {
-        let r = run_tower_loop(&synthetic(seed, phys), &o).unwrap();
-        eprintln!(
-            "stiffening seed {seed}: verdict {} accepted {:?} ambiguous {:?} held-out {:.3} -> {:.3} in",
-            r.verdict,
-            r.accepted,
-            r.ambiguous,
-            r.heldout.before_m / INCH,
-            r.heldout.after_m / INCH
-        );
-        let hit = r.accepted.first() == Some(&"stiffening")
-            || (r.accepted.is_empty() && r.ambiguous.contains(&"stiffening"));
-        found += hit as usize;
-        if hit {
-            assert!(r.heldout.after_m < r.heldout.before_m);
-        }
-    }
+    let found = identified("stiffening", 100..110, &o, |seed| synthetic(seed, phys));
     assert!(found >= 8, "identified {found} of 10");
 }
 
@@ -161,29 +173,14 @@ fn linear_baseline_on_bilinear_truth_finds_bottoming() {
         library: Effect::library(ModelKind::Linear),
         ..TowerOptions::default()
     };
-    let mut found = 0;
-    for seed in 200..210 {
-        // features of the bilinear truth (default options: Table 2's bilinear sets), declared linear
+    // features of the bilinear truth (default options: Table 2's bilinear sets), declared linear
+    let found = identified("bottoming", 200..210, &o, |seed| {
         let truth = synthetic(seed, PhysParams::default());
         let mut rs = rows(&o).unwrap();
         for (r, t) in rs.iter_mut().zip(&truth) {
             r.obs = t.obs;
         }
-        let r = run_tower_loop(&rs, &o).unwrap();
-        eprintln!(
-            "bilinear truth seed {seed}: verdict {} accepted {:?} ambiguous {:?} held-out {:.3} -> {:.3} in",
-            r.verdict,
-            r.accepted,
-            r.ambiguous,
-            r.heldout.before_m / INCH,
-            r.heldout.after_m / INCH
-        );
-        let hit = r.accepted.first() == Some(&"bottoming")
-            || (r.accepted.is_empty() && r.ambiguous.contains(&"bottoming"));
-        found += hit as usize;
-        if hit {
-            assert!(r.heldout.after_m < r.heldout.before_m);
-        }
-    }
+        rs
+    });
     assert!(found >= 8, "identified {found} of 10");
 }
