@@ -14,6 +14,13 @@ pub const MAX_SAMPLES: usize = 10_000_000;
 /// default GEBOD/ACES II run).
 pub const MAX_STEPS: usize = 100_000;
 
+/// Most runs of one sweep design (factorial cells times hypercube samples): 1 million, about a week of
+/// default runs on a 2-core machine; more is a mistyped plan, refused before the design is built.
+pub const MAX_RUNS: usize = 1_000_000;
+
+/// Most worker threads of a sweep (`--jobs`).
+pub const MAX_JOBS: u64 = 1024;
+
 /// Most steps of the 1 g settle (not recorded step by step): 1 million, 100 s at 1e-4 s.
 pub const MAX_SETTLE_STEPS: usize = 1_000_000;
 

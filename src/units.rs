@@ -25,3 +25,13 @@ pub const DEG: f64 = std::f64::consts::PI / 180.0;
 pub fn mass_from_weight_lb(w_lb: f64) -> f64 {
     w_lb * LB_MASS
 }
+
+/// `v` as a message shows it: plain between 1e-4 and 1e9 in magnitude (and 0), scientific outside,
+/// so that an absurd input such as `1e300` is quoted as written rather than as 301 digits.
+pub fn readable(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}

@@ -248,3 +248,70 @@ fn unsupported_card_options_exit_2_naming_card_and_field() {
         &["edge.ron", "edge_test", "-3"],
     );
 }
+
+/// Two settings of one quantity are refused before anything runs, naming both and how each was given
+/// (before: the later one silently won, and a sweep's rows were labelled with values they did not run).
+#[test]
+fn contradictory_settings_exit_2_naming_both() {
+    let out = dir().join("contradictory");
+    let o = out.to_str().unwrap();
+    let cases: [(&[&str], &[&str]); 7] = [
+        (&["simulate", "--no-settle", "--set", "settle_s=1"], &["settle_s", "--no-settle", "--set"]),
+        (
+            &["simulate", "--set", "belt_pretension_n=500", "--set", "belt_slack_in=1"],
+            &["belt_pretension_n", "belt_slack_in", "same quantity"],
+        ),
+        (&["simulate", "--tower", "15,45,0.17,0.17", "--set", "pulse=none"], &["pulse", "--tower"]),
+        (&["simulate", "--fit-window", "0.1"], &["--fit-window", "--fit"]),
+        (
+            &["sweep", "--vary", "belt_slack_in=0,1", "--set", "belt_pretension_n=500"],
+            &["belt_pretension_n", "belt_slack_in", "--vary"],
+        ),
+        (
+            &["sweep", "--vary", "belt_slack_in=0,1", "--vary", "belt_slack_m=0,0.02"],
+            &["belt_slack_in", "belt_slack_m"],
+        ),
+        (&["sweep", "--vary", "cushion_scale=1,2", "--set", "cushion_scale=3"], &["cushion_scale", "twice"]),
+    ];
+    for (args, needles) in cases {
+        expect_bad(&[args, &["--out", o]].concat(), needles);
+    }
+    assert!(!out.exists(), "a refused run wrote {}", out.display());
+}
+
+/// Sizes a sweep would allocate or spawn are bounded first: `--jobs` 1..=1024, a design of at most
+/// a million runs (before: `--jobs 100000` panicked and hung, a 1e8-sample hypercube took 12 GB).
+#[test]
+fn sweep_sizes_are_bounded_before_anything_is_allocated() {
+    let out = dir().join("sized");
+    let o = out.to_str().unwrap();
+    for jobs in ["0", "100000"] {
+        let r = Command::new(env!("CARGO_BIN_EXE_egress"))
+            .args(["sweep", "--vary", "cushion_scale=1", "--jobs", jobs, "--out", o])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(2), "--jobs {jobs}: {err}");
+        assert!(err.contains("--jobs") && err.contains("1..=1024"), "{err}");
+    }
+    let plan = write(
+        "huge_plan.ron",
+        r#"(factors: [], hypercube: Some((seed: 7, samples: 100000000, ranges: [(key: "cushion_scale", min: 0.5, max: 1.5)])))"#,
+    );
+    expect_bad(
+        &["sweep", "--plan", plan.to_str().unwrap(), "--out", o],
+        &["100000000 runs", "at most 1000000"],
+    );
+    assert!(!out.exists());
+}
+
+/// A scale factor past 1000 is refused, quoted as written (before: `cushion_scale=1e300` ran and wrote
+/// `inf` joint forces with exit 0).
+#[test]
+fn absurd_scale_factors_exit_2() {
+    let o = dir().join("scaled");
+    for key in ["cushion_scale", "belt_stiffness_scale", "pulse_scale"] {
+        let kv = format!("{key}=1e300");
+        expect_bad(&["simulate", "--set", &kv, "--out", o.to_str().unwrap()], &[key, "1e300", "(0, 1000]"]);
+    }
+}

@@ -69,18 +69,26 @@ fn output_failures_exit_2_naming_the_users_path_and_leave_nothing() {
     assert!(err.contains("/proc/egress-x") && !err.contains(".egress-"), "{err}");
     std::fs::create_dir_all(d.join("mine")).unwrap();
     std::fs::write(d.join("mine/notes.txt"), "keep").unwrap();
-    let (rc, err) = egress(&d, &["simulate", "--no-settle", "--duration", "0.01", "--out", "mine"]);
-    assert_eq!(rc, 2, "{err}");
-    assert_eq!(std::fs::read_to_string(d.join("mine/notes.txt")).unwrap(), "keep");
+    // `compare` writes its folder the same way (before: straight into any folder, partly on failure)
+    for cmd in ["simulate", "compare"] {
+        let (rc, err) = egress(&d, &[cmd, "--no-settle", "--duration", "0.01", "--out", "mine"]);
+        assert_eq!(rc, 2, "{cmd}: {err}");
+        assert!(err.contains("did not write"), "{cmd}: {err}");
+        assert_eq!(std::fs::read_to_string(d.join("mine/notes.txt")).unwrap(), "keep");
+        assert_eq!(std::fs::read_dir(d.join("mine")).unwrap().count(), 1, "{cmd} wrote into mine/");
+    }
     assert!(temporaries(&d).is_empty(), "{:?}", temporaries(&d));
 }
 
 #[test]
 fn a_run_into_an_earlier_runs_folder_replaces_it_whole() {
     let d = scratch("replace");
+    // 10 ms do not determine a lumped fit: the run's files stand, with the fit's report, and the
+    // command exits 1 for the fit asked for (as `egress fit`)
     let (rc, err) =
         egress(&d, &["simulate", "--no-settle", "--duration", "0.01", "--fit", "linear", "--out", "r"]);
-    assert_eq!(rc, 0, "{err}");
+    assert_eq!(rc, 1, "{err}");
+    assert!(err.contains("fit not identifiable"), "{err}");
     assert!(d.join("r/fit_linear.json").exists() && d.join("r/.egress-run").exists());
     let (rc, err) = egress(&d, &["simulate", "--no-settle", "--duration", "0.02", "--out", "r"]);
     assert_eq!(rc, 0, "{err}");
@@ -165,4 +173,21 @@ fn a_pulse_with_a_pre_trigger_window_is_accepted_and_one_after_the_run_is_refuse
         egress(&d, &["simulate", "--pulse", "late.csv", "--no-settle", "--duration", "0.02", "--out", "o2"]);
     assert_eq!(rc, 2, "{err}");
     assert!(err.contains("late.csv") && err.contains("after the run ends"), "{err}");
+}
+
+/// A force law that overflows gives no `inf` in any output: the run stops with exit 1 naming the
+/// channel and the time, and writes nothing (before: exit 0, `inf` joint forces in `atb_channels.csv`
+/// and `support inf N` in the summary).
+#[test]
+fn an_overflowing_force_law_writes_nothing_and_exits_1() {
+    let d = scratch("overflow");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let seat = std::fs::read_to_string(root.join("seats/tower.ron")).unwrap();
+    let cushion = "(1.0, 60.0), (2.0, 200.0)";
+    assert!(seat.contains(cushion), "seats/tower.ron's cushion table changed: update this test");
+    std::fs::write(d.join("huge.ron"), seat.replace(cushion, "(1.0, 1e300), (2.0, 1e301)")).unwrap();
+    let (rc, err) = egress(&d, &["simulate", "--seat", "huge.ron", "--set", "duration_s=0.02", "--out", "r"]);
+    assert_eq!(rc, 1, "{err}");
+    assert!(err.contains("inf") && err.contains("nothing written"), "{err}");
+    assert!(!d.join("r").exists() && temporaries(&d).is_empty(), "{:?}", temporaries(&d));
 }

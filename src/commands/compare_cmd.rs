@@ -2,13 +2,13 @@
 //! multibody scenario, fits linear and bilinear lumped models over the fit window, simulates them and
 //! the paper's Table 2 human rows, and writes the overlay, the residuals and the error table.
 
-use super::simulate_cmd::SimulateArgs;
-use crate::output::{write_atomic, write_json};
+use super::simulate_cmd::{FitWindowArg, RunArgs};
+use crate::output::{write_atomic, write_json, RunDir};
 use crate::plot::{draw, Chart, Line};
-use crate::scenario::compare::{compare, Comparison, FitWindow};
+use crate::scenario::compare::{compare, Comparison};
 use crate::scenario::simulate;
 use crate::units::INCH;
-use crate::{Error, Result};
+use crate::Result;
 
 /// Arguments of `egress compare`.
 #[derive(clap::Args, Debug)]
@@ -16,11 +16,15 @@ use crate::{Error, Result};
     after_help = "Examples:\n  egress compare --seat tower --allow-unsettled --out out/compare-tower\n  egress compare --out out/compare-aces2\n  egress compare --atb validation/atb/decks/ejection.lin --out out/compare-deck\n  egress compare --seat tower --tower 15.5,45.5,0.170,0.169 --fit-window 0.25 --allow-unsettled\n\nWrites overlay.png (multibody, fitted and Table 2 curves, the window's end marked), residuals.png\n(model - multibody), errors.csv, errors.md, compare.json (fits with uncertainties, errors), and the\nrun's own outputs in run/. Every `egress simulate` option applies (--set keys: `egress simulate --help`)."
 )]
 pub struct CompareArgs {
-    /// The run: every `egress simulate` option (`--out` is the comparison's folder; the run's own
-    /// files go to its `run/`; `--fit-window` sets the fit window, default the pulse start to the
-    /// thrust end + 20 ms; `--fit` and `--json` are not used).
+    /// The run: the scenario, deck and flags of `egress simulate` (its own files go to `--out`/run).
     #[command(flatten)]
-    pub run: SimulateArgs,
+    pub run: RunArgs,
+    /// The window both lumped models are fitted over.
+    #[command(flatten)]
+    pub window: FitWindowArg,
+    /// Output folder.
+    #[arg(long, default_value = "out/compare")]
+    pub out: std::path::PathBuf,
 }
 
 /// The overlay and residual plots of a comparison.
@@ -74,24 +78,21 @@ pub fn plots(dir: &std::path::Path, c: &Comparison) -> Result<()> {
 
 /// Run the command.
 pub fn run(a: &CompareArgs) -> Result<()> {
-    let r = &a.run;
-    if r.fit.is_some() {
-        return Err(Error::input(
-            "--fit",
-            "compare fits both models itself (use --fit-window for the window)",
-        ));
-    }
-    let (spec, src) = r.spec()?;
-    let window = r.fit_window.as_deref().map(FitWindow::parse).transpose()?;
-    let s = simulate(&spec, &src)?;
+    let window = a.window.parsed()?;
+    let out = RunDir::begin(&a.out)?;
+    let (spec, src) = a.run.spec_into(out.path())?;
+    let mut s = simulate(&spec, &src)?;
+    s.summary.provenance = Some(a.run.provenance(&spec)?);
     let c = compare(&s, window)?;
-    super::simulate_cmd::write_outputs(&r.out.join("run"), &s)?;
-    write_json(&r.out.join("compare.json"), &c)?;
-    write_atomic(&r.out.join("errors.csv"), c.csv().as_bytes())?;
+    let dir = out.path();
+    super::simulate_cmd::write_outputs(&dir.join("run"), &s)?;
+    write_json(&dir.join("compare.json"), &c)?;
+    write_atomic(&dir.join("errors.csv"), c.csv().as_bytes())?;
     let md = c.markdown();
-    write_atomic(&r.out.join("errors.md"), md.as_bytes())?;
-    plots(&r.out, &c)?;
+    write_atomic(&dir.join("errors.md"), md.as_bytes())?;
+    plots(dir, &c)?;
+    out.commit()?;
     print!("{md}");
-    println!("\nwrote {}", r.out.display());
+    println!("\nwrote {}", a.out.display());
     Ok(())
 }

@@ -6,7 +6,7 @@
 use std::path::PathBuf;
 
 use crate::paper::pulse::TowerStats;
-use crate::scenario::{Method, PulseChoice, ScenarioSpec, DEFAULT_OCCUPANT};
+use crate::scenario::{keys, Method, PulseChoice, ScenarioSpec, DEFAULT_OCCUPANT};
 use crate::{Error, Result};
 
 /// `--occupant`.
@@ -42,9 +42,23 @@ pub struct OverrideArgs {
 }
 
 impl OverrideArgs {
-    /// Apply to `spec`: the settle flags, then every `--set` in order (last, so that a `--set`
-    /// overrides the flags).
+    /// How each setting was given, with the `--set` key it sets (see [`keys::check_distinct`]).
+    pub fn given(&self) -> Vec<(&str, &str)> {
+        let mut g = Vec::new();
+        if self.allow_unsettled {
+            g.push(("--allow-unsettled", "allow_unsettled"));
+        }
+        if self.no_settle {
+            g.push(("--no-settle", "settle_s"));
+        }
+        g.extend(self.set.iter().map(|kv| ("--set", keys::key_of(kv))));
+        g
+    }
+
+    /// Apply to `spec`: the settle flags, then every `--set` in order. A flag and a `--set` of the same
+    /// key, or two settings of one quantity, are refused ([`keys::check_distinct`]).
     pub fn apply(&self, spec: &mut ScenarioSpec) -> Result<()> {
+        keys::check_distinct(&self.given())?;
         if self.allow_unsettled {
             spec.allow_unsettled = true;
         }
@@ -87,8 +101,25 @@ pub struct ScenarioArgs {
 }
 
 impl ScenarioArgs {
-    /// Apply to `spec`: each option given replaces the spec's value; `--set` comes last.
+    /// How each setting was given, with the `--set` key it sets (see [`keys::check_distinct`]).
+    pub fn given(&self) -> Vec<(&str, &str)> {
+        let flags = [
+            ("--pulse", "pulse", self.pulse.is_some()),
+            ("--tower", "pulse", self.tower.is_some()),
+            ("--dt", "dt_s", self.dt.is_some()),
+            ("--duration", "duration_s", self.duration.is_some()),
+            ("--method", "method", self.method.is_some()),
+        ];
+        let mut g: Vec<(&str, &str)> =
+            flags.iter().filter(|f| f.2).map(|&(how, key, _)| (how, key)).collect();
+        g.extend(self.overrides.given());
+        g
+    }
+
+    /// Apply to `spec`: each option given replaces the spec's value; `--set` comes last. Two settings
+    /// of one key or quantity are refused ([`keys::check_distinct`]).
     pub fn apply(&self, spec: &mut ScenarioSpec) -> Result<()> {
+        keys::check_distinct(&self.given())?;
         if let Some(o) = &self.occupant.occupant {
             spec.occupant = o.clone();
         }

@@ -30,9 +30,10 @@ fn after_help() -> String {
 }
 
 /// Arguments of `egress simulate`.
-#[derive(clap::Args, Debug)]
-#[command(after_help = after_help())]
-pub struct SimulateArgs {
+/// What to run: a scenario file, an ATB deck, or the flags alone (`simulate`, `compare`; `sweep`
+/// takes the scenario file and the flags).
+#[derive(clap::Args, Debug, Clone)]
+pub struct RunArgs {
     /// Scenario file (RON); flags below override it.
     #[arg(long, conflicts_with = "atb")]
     pub scenario: Option<PathBuf>,
@@ -46,30 +47,60 @@ pub struct SimulateArgs {
     /// Occupant, seat, pulse and run options.
     #[command(flatten)]
     pub base: ScenarioArgs,
+}
+
+/// `--fit-window` (`simulate --fit`, `compare`).
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct FitWindowArg {
+    /// Fit window: `END` or `0,END` \[s\] from the pulse start, or `all`; default: the pulse start to
+    /// the thrust end + 20 ms.
+    #[arg(long, value_name = "END|0,END|all")]
+    pub fit_window: Option<String>,
+}
+
+impl FitWindowArg {
+    /// The window given (`None`: the default, which depends on the scenario's pulse).
+    pub fn parsed(&self) -> Result<Option<FitWindow>> {
+        self.fit_window.as_deref().map(FitWindow::parse).transpose()
+    }
+}
+
+/// Arguments of `egress simulate`.
+#[derive(clap::Args, Debug)]
+#[command(after_help = after_help())]
+pub struct SimulateArgs {
+    /// The scenario, deck or flags to run.
+    #[command(flatten)]
+    pub run: RunArgs,
     /// Output folder.
     #[arg(long, default_value = "out/simulate")]
     pub out: PathBuf,
     /// Fit the lumped model to the resulting C.G. displacement (over `--fit-window`).
     #[arg(long, value_enum)]
     pub fit: Option<ModelArg>,
-    /// Fit window: `END` or `0,END` \[s\] from the pulse start, or `all`; default: the pulse start to
-    /// the thrust end + 20 ms (see `egress compare`).
-    #[arg(long, value_name = "END|0,END|all")]
-    pub fit_window: Option<String>,
+    /// The window of `--fit`.
+    #[command(flatten)]
+    pub window: FitWindowArg,
     /// Print the summary as JSON on stdout.
     #[arg(long)]
     pub json: bool,
 }
 
-impl SimulateArgs {
-    /// The scenario these arguments describe; with `--atb`, the deck's imported files are written into
-    /// `--out`/deck.
-    pub fn spec(&self) -> Result<(ScenarioSpec, String)> {
-        self.spec_into(&self.out)
+impl RunArgs {
+    /// The provenance of a run of `spec` made from these arguments: its input files (scenario, deck,
+    /// body) with their hashes and every `--set`.
+    pub fn provenance(&self, spec: &ScenarioSpec) -> Result<Provenance> {
+        let mut files: Vec<(&str, &std::path::Path)> = Vec::new();
+        for (role, p) in [("scenario", &self.scenario), ("atb_deck", &self.atb), ("atb_body", &self.body)] {
+            if let Some(p) = p {
+                files.push((role, p));
+            }
+        }
+        Provenance::of(spec, &files, &self.base.overrides.set)
     }
 
-    /// [`Self::spec`], with `--atb`'s imported files written into `out_dir`/deck (a run's staging
-    /// folder, see [`RunDir`]).
+    /// The scenario these arguments describe, and where it came from; with `--atb`, the deck's
+    /// imported files are written into `out_dir`/deck (a run's staging folder, see [`RunDir`]).
     pub fn spec_into(&self, out_dir: &std::path::Path) -> Result<(ScenarioSpec, String)> {
         let (mut spec, src) = match (&self.scenario, &self.atb) {
             (Some(p), _) => {
@@ -97,9 +128,9 @@ pub fn write_outputs(dir: &std::path::Path, s: &Simulation) -> Result<()> {
     let r = &s.record;
     let a = &s.scenario.assembly;
     let cols = channels(s)?;
-    write_atomic(&dir.join("history.csv"), csv(&cols).as_bytes())?;
+    write_atomic(&dir.join("history.csv"), csv(&cols)?.as_bytes())?;
     write_json(&dir.join("channels.json"), &cols)?;
-    write_atomic(&dir.join("atb_channels.csv"), csv(&atb_channels(s)?).as_bytes())?;
+    write_atomic(&dir.join("atb_channels.csv"), csv(&atb_channels(s)?)?.as_bytes())?;
     let planes: Vec<usize> =
         (0..r.plane_names.len()).filter(|&k| r.plane_force_n[k].iter().any(|f| f.norm() > 0.0)).collect();
     write_atomic(&dir.join("cg.csv"), cg_csv(&r.time_s, &s.seat_accel_mps2, &s.cg_disp_m, &[]).as_bytes())?;
@@ -204,25 +235,18 @@ pub fn write_outputs(dir: &std::path::Path, s: &Simulation) -> Result<()> {
 
 /// Run the command.
 pub fn run(a: &SimulateArgs) -> Result<()> {
-    let out = RunDir::begin(&a.out)?;
-    let (spec, src) = a.spec_into(out.path())?;
-    let mut s = simulate(&spec, &src)?;
-    let mut files: Vec<(&str, &std::path::Path)> = Vec::new();
-    for (role, p) in [("scenario", &a.scenario), ("atb_deck", &a.atb), ("atb_body", &a.body)] {
-        if let Some(p) = p {
-            files.push((role, p));
-        }
+    if a.window.fit_window.is_some() && a.fit.is_none() {
+        return Err(Error::input("--fit-window", "applies to `--fit`, which is not given"));
     }
-    s.summary.provenance = Some(Provenance::of(&spec, &files, &a.base.overrides.set)?);
+    let window = a.window.parsed()?;
+    let out = RunDir::begin(&a.out)?;
+    let (spec, src) = a.run.spec_into(out.path())?;
+    let mut s = simulate(&spec, &src)?;
+    s.summary.provenance = Some(a.run.provenance(&spec)?);
     write_outputs(out.path(), &s)?;
     let fitted = match a.fit {
         Some(model) => {
-            let window = a
-                .fit_window
-                .as_deref()
-                .map(FitWindow::parse)
-                .transpose()?
-                .unwrap_or_else(|| FitWindow::default_for(&s.scenario));
+            let window = window.unwrap_or_else(|| FitWindow::default_for(&s.scenario));
             let w = window.range(&s.record.time_s);
             let series = FitSeries::from_samples(
                 "multibody",
@@ -312,5 +336,9 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         println!("{said}");
         print_table(rep);
     }
-    Ok(())
+    // the run and its files stand; the fit asked for does not (exit 1, as `egress fit`)
+    match fitted {
+        Some((rep, _)) if !rep.identifiable => Err(Error::Unidentifiable(rep.identifiability)),
+        _ => Ok(()),
+    }
 }

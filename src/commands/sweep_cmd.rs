@@ -5,7 +5,7 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use super::scenario_args::ScenarioArgs;
-use super::simulate_cmd::SimulateArgs;
+use super::simulate_cmd::RunArgs;
 use crate::scenario::provenance::Provenance;
 use crate::sweep::design::{parse_vary, read_plan, Design, Shard};
 use crate::sweep::runner::{run_sweep, Sweep};
@@ -30,9 +30,9 @@ pub struct SweepArgs {
     /// Plan file (RON): more factor lists and a seeded Latin hypercube.
     #[arg(long)]
     pub plan: Option<PathBuf>,
-    /// Worker threads (default: one per core). The results do not depend on it.
-    #[arg(long)]
-    pub jobs: Option<usize>,
+    /// Worker threads, 1 to 1024 (default: one per core). The results do not depend on it.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=crate::limits::MAX_JOBS))]
+    pub jobs: Option<u64>,
     /// Run only shard I of N (`I/N`, contiguous blocks of runs); join the shards with `egress merge`.
     #[arg(long)]
     pub shard: Option<String>,
@@ -46,18 +46,9 @@ pub struct SweepArgs {
 }
 
 impl SweepArgs {
-    /// The `simulate` arguments of the base scenario.
-    fn simulate_args(&self) -> SimulateArgs {
-        SimulateArgs {
-            scenario: self.scenario.clone(),
-            atb: None,
-            body: None,
-            base: self.base.clone(),
-            out: self.out.clone(),
-            fit: None,
-            fit_window: None,
-            json: false,
-        }
+    /// The base scenario's arguments: the scenario file and the flags.
+    fn run_args(&self) -> RunArgs {
+        RunArgs { scenario: self.scenario.clone(), atb: None, body: None, base: self.base.clone() }
     }
 }
 
@@ -82,11 +73,17 @@ pub fn sweep_header(prov: &Provenance, vary: &[String], design: &Design) -> Stri
 
 /// Run the command.
 pub fn run(a: &SweepArgs) -> Result<()> {
-    let (base, src) = a.simulate_args().spec()?;
+    // no deck, so nothing is imported into the output folder
+    let (base, src) = a.run_args().spec_into(&a.out)?;
     let mut factors = a.vary.iter().map(|v| parse_vary(v)).collect::<Result<Vec<_>>>()?;
     let plan = a.plan.as_deref().map(read_plan).transpose()?.unwrap_or_default();
     factors.extend(plan.factors.iter().cloned());
     let design = Design::new(&factors, plan.hypercube.as_ref())?;
+    // a varied key given again (or a key of the same quantity) would silently override the design,
+    // or be overridden by it: every row would be labelled with a value it did not run
+    let mut given = a.base.given();
+    given.extend(design.keys.iter().map(|k| ("--vary/plan", k.as_str())));
+    crate::scenario::keys::check_distinct(&given)?;
     let mut files: Vec<(&'static str, PathBuf)> = Vec::new();
     if let Some(p) = &a.scenario {
         files.push(("scenario", p.clone()));
@@ -110,7 +107,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     let progress = std::io::stderr().is_terminal();
     let outcome = match a.jobs {
         Some(n) => rayon::ThreadPoolBuilder::new()
-            .num_threads(n.max(1))
+            .num_threads(n as usize)
             .build()
             .map_err(|e| Error::Numerical(format!("thread pool: {e}")))?
             .install(|| run_sweep(&sw, progress))?,

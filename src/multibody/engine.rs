@@ -200,7 +200,7 @@ pub fn run(assembly: &Assembly, settings: &Settings) -> Result<Record> {
                         record_sample(assembly, &s, &mut record, settings.record_bodies);
                     }
                 }
-                Stage::ApplyForces => stages::apply_forces(&mut world, &s),
+                Stage::ApplyForces => stages::apply_forces(assembly, &mut world, &s)?,
                 Stage::Integrate => {
                     if n < n_end {
                         world.step();

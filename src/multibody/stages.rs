@@ -43,7 +43,8 @@ pub enum Stage {
     SettleDamping,
     /// Append a sample to the record (t >= 0, every `record_every` steps).
     Record,
-    /// Hand the accumulated forces and torques to rapier.
+    /// Hand the accumulated forces and torques to rapier; stop with [`Error::Diverged`] if one is
+    /// not finite.
     ApplyForces,
     /// One rapier step (symplectic Euler, one substep).
     Integrate,
@@ -363,10 +364,26 @@ pub fn settle_damping(a: &Assembly, s: &mut State, rate: f64) {
 }
 
 /// [`Stage::ApplyForces`].
-pub fn apply_forces(world: &mut World, s: &State) {
+/// Stops with [`Error::Diverged`] (time and body) when a force or torque is not finite: a force law
+/// overflowed (for example a force-deflection function scaled past `f64`), and rapier would carry on
+/// with the bodies held or flung.
+pub fn apply_forces(a: &Assembly, world: &mut World, s: &State) -> Result<()> {
     for i in 0..s.force.len() {
+        if !s.force[i].iter().chain(s.torque[i].iter()).all(|v| v.is_finite()) {
+            return Err(Error::Diverged {
+                time_s: s.t,
+                location: a.desc().bodies[i].name.clone(),
+                msg: format!(
+                    "non-finite applied force {:?} N / torque {:?} N m from the force stages (a contact, \
+                     belt, joint or wind law overflowed: check scaled force-deflection functions)",
+                    s.force[i].as_slice(),
+                    s.torque[i].as_slice()
+                ),
+            });
+        }
         world.apply(i, &s.force[i], &s.torque[i]);
     }
+    Ok(())
 }
 
 /// Kinetic energy (translation + rotation) and gravitational potential energy `-sum m_i g . x_i`

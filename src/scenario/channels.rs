@@ -256,8 +256,23 @@ pub fn filtered_cells(
     ))
 }
 
-/// `channels` as CSV text (one header row, every sample), ready for `output::write_atomic`.
-pub fn csv(cols: &[Channel]) -> String {
+/// `channels` as CSV text (one header row, every sample), ready for `output::write_atomic`. A value
+/// that is not finite is an error naming the column and the time (the first column), never a
+/// written `inf` or `NaN`.
+pub fn csv(cols: &[Channel]) -> Result<String> {
+    for c in cols {
+        if let Some(i) = c.values.iter().position(|v| !v.is_finite()) {
+            let at = cols
+                .first()
+                .and_then(|t| t.values.get(i))
+                .map_or(String::new(), |t| format!(" at t = {t} s"));
+            return Err(Error::Numerical(format!(
+                "output channel `{}` is {}{at} (sample {i}): the run's forces or accelerations overflowed; \
+                 nothing written",
+                c.column, c.values[i]
+            )));
+        }
+    }
     let mut text = cols.iter().map(|c| c.column.as_str()).collect::<Vec<_>>().join(",");
     text.push('\n');
     let n = cols.first().map_or(0, |c| c.values.len());
@@ -266,5 +281,5 @@ pub fn csv(cols: &[Channel]) -> String {
         text.push_str(&row.join(","));
         text.push('\n');
     }
-    text
+    Ok(text)
 }

@@ -236,6 +236,7 @@ pub static KEYS: &[Key] = &[
         example: "0.01",
         apply: |s, v, _| {
             s.belt_slack_m = Some(v.num()?);
+            s.belt_pretension_n = None;
             Ok(())
         },
     },
@@ -246,6 +247,7 @@ pub static KEYS: &[Key] = &[
         example: "0.5",
         apply: |s, v, _| {
             s.belt_slack_m = Some(v.num()? * INCH);
+            s.belt_pretension_n = None;
             Ok(())
         },
     },
@@ -262,7 +264,7 @@ pub static KEYS: &[Key] = &[
     Key {
         name: "belt_stiffness_scale",
         kind: Kind::Number("-"),
-        doc: "factor (> 0) on every belt's force-strain function",
+        doc: "factor (0 < factor <= 1000) on every belt's force-strain function",
         example: "1.5",
         apply: |s, v, _| {
             s.belt_stiffness_scale = v.num()?;
@@ -302,7 +304,7 @@ pub static KEYS: &[Key] = &[
     Key {
         name: "cushion_scale",
         kind: Kind::Number("-"),
-        doc: "factor (> 0) on the force functions of the contacts on the cushion (seat-pan) planes",
+        doc: "factor (0 < factor <= 1000) on the force functions of the contacts on the cushion (seat-pan) planes",
         example: "0.5",
         apply: |s, v, _| {
             s.cushion_scale = v.num()?;
@@ -332,7 +334,7 @@ pub static KEYS: &[Key] = &[
     Key {
         name: "pulse_scale",
         kind: Kind::Number("-"),
-        doc: "factor on the pulse's linear accelerations (the seat's angular accelerations are kept)",
+        doc: "factor (0 < factor <= 1000) on the pulse's linear accelerations (the seat's angular accelerations are kept)",
         example: "1.2",
         apply: |s, v, _| {
             s.pulse_scale = v.num()?;
@@ -466,6 +468,36 @@ pub fn apply(spec: &mut ScenarioSpec, kv: &str) -> Result<()> {
         Error::input("--set", format!("unknown key `{k}` (known: {})", names.join(", ")))
     })?;
     (key.apply)(spec, key.parse(k, v)?, word)
+}
+
+/// Keys that set one quantity: a run names at most one key of a group (the belts' slack is set by
+/// length, in either unit, or by the tension it gives).
+const SAME_QUANTITY: &[&[&str]] = &[&["belt_slack_m", "belt_slack_in", "belt_pretension_n"]];
+
+/// The key of `key=value` as written (trimmed; the whole text when there is no `=`).
+pub fn key_of(kv: &str) -> &str {
+    kv.split_once('=').map_or(kv, |(k, _)| k).trim()
+}
+
+/// Refuse a run whose settings name one quantity twice: `given` pairs how each setting was given
+/// (`--set`, `--vary`, a flag such as `--no-settle`) with the key it sets. The same key twice, or two
+/// keys of one group (the belts' slack, by length or by tension), is an input error naming both; otherwise one of them would
+/// silently replace the other (and a sweep's rows would be labelled with a value they did not use).
+pub fn check_distinct(given: &[(&str, &str)]) -> Result<()> {
+    let quantity = |k: &str| SAME_QUANTITY.iter().position(|g| g.contains(&k));
+    for (i, (how_b, b)) in given.iter().enumerate() {
+        for (how_a, a) in &given[..i] {
+            let msg = if a == b {
+                format!("`{a}` is given twice, by {how_a} and by {how_b}: give it once")
+            } else if quantity(a).is_some_and(|q| quantity(b) == Some(q)) {
+                format!("`{a}` ({how_a}) and `{b}` ({how_b}) set the same quantity: give one")
+            } else {
+                continue;
+            };
+            return Err(Error::input(*how_b, msg));
+        }
+    }
+    Ok(())
 }
 
 /// The `--set` keys as the CLI help lists them: one line per key.

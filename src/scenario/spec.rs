@@ -211,6 +211,9 @@ fn yes() -> bool {
     true
 }
 
+/// Largest factor `cushion_scale`, `belt_stiffness_scale` and `pulse_scale` accept [-].
+pub const MAX_SCALE: f64 = 1000.0;
+
 /// The default occupant (a built-in name): GEBOD 50th percentile male.
 pub const DEFAULT_OCCUPANT: &str = "gebod-50m";
 /// The default seat (a built-in name): ACES II on its deck pulse.
@@ -264,14 +267,14 @@ impl ScenarioSpec {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(Error::invalid(src, f, format!("must be > 0, got {v}")))
+                Err(Error::invalid(src, f, format!("must be > 0, got {}", crate::units::readable(v))))
             }
         };
         let nonneg = |f: &str, v: f64| {
             if v.is_finite() && v >= 0.0 {
                 Ok(())
             } else {
-                Err(Error::invalid(src, f, format!("must be >= 0, got {v}")))
+                Err(Error::invalid(src, f, format!("must be >= 0, got {}", crate::units::readable(v))))
             }
         };
         pos("dt_s", self.dt_s)?;
@@ -286,9 +289,21 @@ impl ScenarioSpec {
             ));
         }
         nonneg("settle_damping_per_s", self.settle_damping_per_s)?;
-        pos("cushion_scale", self.cushion_scale)?;
-        pos("belt_stiffness_scale", self.belt_stiffness_scale)?;
-        pos("pulse_scale", self.pulse_scale)?;
+        // a factor beyond MAX_SCALE is no what-if but an other seat (write its functions instead); past
+        // about 1e8 the run diverges, past 1e300 the loads overflow
+        for (f, v) in [
+            ("cushion_scale", self.cushion_scale),
+            ("belt_stiffness_scale", self.belt_stiffness_scale),
+            ("pulse_scale", self.pulse_scale),
+        ] {
+            if !(v.is_finite() && v > 0.0 && v <= MAX_SCALE) {
+                return Err(Error::invalid(
+                    src,
+                    f,
+                    format!("factor {} must lie in (0, {MAX_SCALE}]", crate::units::readable(v)),
+                ));
+            }
+        }
         if let Some(t) = self.belt_pretension_n {
             nonneg("belt_pretension_n", t)?;
         }

@@ -8,6 +8,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+use crate::limits::MAX_RUNS;
 use crate::ron_io::parse_ron;
 use crate::{Error, Result};
 
@@ -123,6 +124,18 @@ impl Design {
     pub fn new(factors: &[Factor], cube: Option<&Hypercube>) -> Result<Design> {
         let mut keys: Vec<String> = factors.iter().map(|f| f.key.clone()).collect();
         let mut points: Vec<Vec<String>> = Vec::new();
+        // the design's size, refused before anything is allocated
+        let cells = factors.iter().try_fold(1usize, |n, f| n.checked_mul(f.values.len().max(1)));
+        let size = cells.and_then(|n| n.checked_mul(cube.map_or(1, |c| c.samples.max(1))));
+        if size.is_none_or(|n| n > MAX_RUNS) {
+            let what = size.map_or("more than 2^64".to_string(), |n| n.to_string());
+            return Err(Error::input(
+                "plan",
+                format!(
+                    "the design has {what} runs (factor values times hypercube samples); at most {MAX_RUNS}"
+                ),
+            ));
+        }
         if let Some(c) = cube {
             if c.samples == 0 {
                 return Err(Error::input("plan", "hypercube.samples must be >= 1"));
