@@ -1,12 +1,15 @@
 //! Issue 12, item 1 and acceptance 2: `egress sweep` and `egress merge`. Shards 1/4..4/4 merged give
 //! the same `summary.csv` bytes as one unsharded run; an interrupted sweep resumed gives them too; so
 //! does another thread count. Pulse-only keys share one settle. A short scenario keeps it quick.
+//! `merge` checks every shard whole before it writes anything (a cut row, a NaN, another sweep, a run
+//! in two shards are refused naming the shard's file and line) and writes only into its own folders.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Output};
 
 use egress::scenario::{build, settle_key, ScenarioSpec};
 use egress::sweep::design::{latin_hypercube, Design, Factor, Hypercube, Range, Shard};
+use egress::sweep::summary::{header, row, Metrics};
 
 fn dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("egress-sweep-{}-{name}", std::process::id()));
@@ -167,4 +170,233 @@ fn design_full_factorial_and_latin_hypercube() {
     assert_eq!(d.runs.len(), 8);
     assert_eq!(d.keys, ["a", "cushion_scale"]);
     assert!(d.runs.iter().all(|r| (0.5..=1.5).contains(&r.values[1].1.parse::<f64>().unwrap())));
+}
+
+/// A hand-made 4-run sweep (2 x 2 design) split into shard folders, without simulating: the header a
+/// sweep writes (`#` provenance lines with `# runs: 4`, then the column names) and the rows
+/// `summary::row` writes, run 4 a failed run (status `error: ...`, its metrics empty). Shard `i`
+/// holds the runs of `groups[i]`. Returns the unsharded `summary.csv` and the shard folders.
+fn fixture(name: &str, groups: &[&[usize]]) -> (String, Vec<PathBuf>) {
+    let f = |k: &str, v: &[&str]| Factor { key: k.into(), values: v.iter().map(|s| s.to_string()).collect() };
+    let design =
+        Design::new(&[f("belt_slack_in", &["0", "1"]), f("cushion_scale", &["0.8", "1.2"])], None).unwrap();
+    let head = format!(
+        "# egress sweep summary\n# egress_version: {}\n# vary: belt_slack_in=0,1\n# vary: cushion_scale=0.8,1.2\n# runs: 4\n{}",
+        env!("CARGO_PKG_VERSION"),
+        header(&design.keys)
+    );
+    let line = |id: usize| {
+        let x = id as f64;
+        let outcome = if id == 4 {
+            Err("simulation diverged at t = 0.0001 s in LT: speed 4.8e3 m/s, above 100 m/s".to_string())
+        } else {
+            Ok(Metrics {
+                settle: "at_rest",
+                settle_s: 1.2 + x,
+                peak_cg_compression_m: 0.002 * x,
+                time_of_peak_s: 0.03 + 0.001 * x,
+                peak_pan_force_n: 13000.0 + x,
+                peak_belt_tension_n: 4000.0 + x,
+                lumbar_compression_n: 3000.0 + x,
+                lumbar_tension_n: 500.0 + x,
+                neck_tension_n: 3200.0 + x,
+                neck_compression_n: 1350.0 + x,
+                nij: 0.5 + 0.01 * x,
+                head_accel_g: 170.0 + x,
+                hic15: 1600.0 + x,
+                dri: 11.5,
+                fit_end_s: 0.5,
+                linear: [1.3e6 + x, 0.1 * x, 1e-4 * x],
+                bilinear: [2.9e6 + x, 7e5 + x, 6e-4 * x, 0.8, 2e-5 * x],
+                identifiable: [id != 2, true],
+            })
+        };
+        row(&design.runs[id - 1], &outcome)
+    };
+    let whole: String = head.clone() + &(1..=4).map(line).collect::<String>();
+    let shards = groups
+        .iter()
+        .enumerate()
+        .map(|(i, ids)| {
+            let d = dir(&format!("{name}-shard{}", i + 1));
+            std::fs::create_dir_all(&d).unwrap();
+            let text: String = head.clone() + &ids.iter().map(|&id| line(id)).collect::<String>();
+            std::fs::write(d.join("summary.csv"), text).unwrap();
+            d
+        })
+        .collect();
+    (whole, shards)
+}
+
+fn merge(dirs: &[PathBuf], out: &Path) -> Output {
+    let mut args: Vec<&str> = vec!["merge"];
+    args.extend(dirs.iter().map(|d| d.to_str().unwrap()));
+    args.extend(["--out", out.to_str().unwrap()]);
+    Command::new(env!("CARGO_BIN_EXE_egress")).args(args).output().unwrap()
+}
+
+/// Exit 2 with a message holding every one of `says`; returns the message.
+fn refused(o: &Output, says: &[&str]) -> String {
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    for s in says {
+        assert!(err.contains(s), "expected `{s}` in: {err}");
+    }
+    err
+}
+
+/// Every file under `d` (names relative to `d`, sorted) with its bytes.
+fn snapshot(d: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut files = Vec::new();
+    let mut todo = vec![d.to_path_buf()];
+    while let Some(p) = todo.pop() {
+        for e in std::fs::read_dir(&p).unwrap() {
+            let e = e.unwrap().path();
+            if e.is_dir() {
+                todo.push(e);
+            } else {
+                let name = e.strip_prefix(d).unwrap().display().to_string();
+                files.push((name, std::fs::read(&e).unwrap()));
+            }
+        }
+    }
+    files.sort();
+    files
+}
+
+/// Replace line `n` (1-based) of `file` by `edit` of it.
+fn edit_line(file: &Path, n: usize, edit: impl Fn(&str) -> String) {
+    let text = std::fs::read_to_string(file).unwrap();
+    let lines: Vec<String> =
+        text.lines().zip(1..).map(|(l, i)| if i == n { edit(l) } else { l.to_string() }).collect();
+    std::fs::write(file, lines.join("\n") + "\n").unwrap();
+}
+
+/// Merge `shards` into `out`, which must succeed; returns the merged `summary.csv`.
+fn merged(shards: &[PathBuf], out: &Path) -> String {
+    let o = merge(shards, out);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    std::fs::read_to_string(out.join("summary.csv")).unwrap()
+}
+
+#[test]
+fn a_bad_shard_is_named_with_its_line_and_out_is_left_as_it_was() {
+    let (whole, shards) = fixture("cut", &[&[1, 2], &[3, 4]]);
+    let out = dir("cut-merged");
+    assert_eq!(merged(&shards, &out), whole);
+    let before = snapshot(&out);
+    assert!(
+        before.iter().any(|(n, _)| n == "summary.png"),
+        "{:?}",
+        before.iter().map(|f| &f.0).collect::<Vec<_>>()
+    );
+
+    // the last row of shard 1 (run 2, line 8: 5 `#` lines, the column names, 2 rows) cut to 5 fields
+    let file = shards[0].join("summary.csv");
+    edit_line(&file, 8, |l| l.split(',').take(5).collect::<Vec<_>>().join(","));
+    let err = refused(&merge(&shards, &out), &[&format!("{}:8:", file.display()), "5 fields", "`settle`"]);
+    assert!(!err.contains("summary.png"), "{err}");
+    assert_eq!(snapshot(&out), before, "a failed merge changed --out");
+
+    // into a new folder: nothing is created, nothing is left beside it
+    let fresh = dir("cut-fresh");
+    let parent = fresh.parent().unwrap();
+    let beside = |p: &Path| {
+        std::fs::read_dir(p)
+            .unwrap()
+            .filter(|e| e.as_ref().unwrap().file_name().to_string_lossy().contains("cut-fresh"))
+            .count()
+    };
+    refused(&merge(&shards, &fresh), &[&file.display().to_string()]);
+    assert!(!fresh.exists(), "a failed merge created --out");
+    assert_eq!(beside(parent), 0, "a failed merge left a staging entry");
+}
+
+#[test]
+fn merge_refuses_a_folder_egress_did_not_write_and_replaces_its_own() {
+    let (whole, shards) = fixture("foreign", &[&[1, 3], &[2, 4]]);
+    let mine = dir("foreign-mine");
+    std::fs::create_dir_all(&mine).unwrap();
+    std::fs::write(mine.join("mine.txt"), "keep").unwrap();
+    refused(&merge(&shards, &mine), &[&mine.display().to_string(), "no .egress-run marker"]);
+    assert_eq!(snapshot(&mine), [("mine.txt".to_string(), b"keep".to_vec())]);
+
+    // its own folder (and an empty one) it replaces whole
+    let out = dir("foreign-out");
+    std::fs::create_dir_all(&out).unwrap();
+    assert_eq!(merged(&shards, &out), whole);
+    assert_eq!(merged(&shards, &out), whole);
+
+    // nor a folder egress wrote that holds the shards: replacing it would remove them
+    let study = dir("foreign-study");
+    std::fs::create_dir_all(&study).unwrap();
+    std::fs::write(study.join(".egress-run"), "egress\n").unwrap();
+    let inside: Vec<PathBuf> = shards
+        .iter()
+        .zip(1..)
+        .map(|(s, i)| {
+            let d = study.join(format!("shard-{i}"));
+            std::fs::create_dir_all(&d).unwrap();
+            std::fs::copy(s.join("summary.csv"), d.join("summary.csv")).unwrap();
+            d
+        })
+        .collect();
+    let before = snapshot(&study);
+    refused(&merge(&inside, &study), &["holds the shard folder"]);
+    assert_eq!(snapshot(&study), before);
+}
+
+#[test]
+fn a_nan_or_inf_cell_is_refused_and_a_failed_runs_empty_cells_kept() {
+    let (whole, shards) = fixture("nan", &[&[1, 2], &[3, 4]]);
+    let out = dir("nan-merged");
+    // run 4 failed: its empty metric cells are a valid row
+    let text = merged(&shards, &out);
+    assert_eq!(text, whole);
+    assert!(text.lines().last().unwrap().contains(",\"error: simulation diverged"), "{text}");
+    let before = snapshot(&out);
+
+    let file = shards[0].join("summary.csv");
+    let original = std::fs::read_to_string(&file).unwrap();
+    let col = |name: &str| {
+        header(&["belt_slack_in".into(), "cushion_scale".into()])
+            .trim_end()
+            .split(',')
+            .position(|c| c == name)
+            .unwrap()
+    };
+    for (name, bad) in [("peak_cg_compression[mm]", "NaN"), ("hic15[-]", "inf"), ("linear_k[N/m]", "-inf")] {
+        let k = col(name);
+        std::fs::write(&file, &original).unwrap();
+        // line 7 is run 1's row
+        edit_line(&file, 7, |l| {
+            let mut cells: Vec<&str> = l.split(',').collect();
+            cells[k] = bad;
+            cells.join(",")
+        });
+        refused(&merge(&shards, &out), &[&format!("{}:7:", file.display()), &format!("`{name}`"), bad]);
+        assert_eq!(snapshot(&out), before, "a refused merge changed --out");
+    }
+}
+
+#[test]
+fn shards_of_another_sweep_or_a_run_in_two_shards_are_refused() {
+    let (_, shards) = fixture("other", &[&[1, 2], &[3, 4]]);
+    let out = dir("other-merged");
+    let file = shards[1].join("summary.csv");
+    edit_line(&file, 4, |l| l.replace("cushion_scale=0.8,1.2", "cushion_scale=0.8,1.3"));
+    refused(&merge(&shards, &out), &[&file.display().to_string(), "another sweep"]);
+    assert!(!out.exists());
+
+    // the same run in two shards, even with the same row
+    let (_, shards) = fixture("twice", &[&[1, 2], &[2, 3, 4]]);
+    refused(
+        &merge(&shards, &out),
+        &[
+            "r0002",
+            &shards[0].join("summary.csv").display().to_string(),
+            &shards[1].join("summary.csv").display().to_string(),
+        ],
+    );
+    assert!(!out.exists());
 }

@@ -14,7 +14,8 @@ pub struct MergeArgs {
     /// The shards' output folders (each with its `summary.csv`).
     #[arg(required = true)]
     pub dirs: Vec<PathBuf>,
-    /// Output folder for the merged `summary.csv`.
+    /// Output folder for the merged `summary.csv` and `summary.png`: a new or empty folder, or one an
+    /// earlier merge wrote (replaced whole), not one holding the shards.
     #[arg(long)]
     pub out: PathBuf,
 }
