@@ -12,12 +12,9 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use super::summary::{header as column_names, METRIC_COLUMNS};
+use super::summary::{header as column_names, METRIC_COLUMNS, SETTLE_VERDICTS};
 use crate::output::{write_atomic, RunDir};
 use crate::{Error, Result};
-
-/// The settle verdicts an `ok` run's row may carry (`summary::Metrics::settle`).
-const SETTLE_VERDICTS: [&str; 3] = ["at_rest", "not_at_rest", "no_settle"];
 
 /// What one column of `summary.csv` holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -12,6 +12,9 @@ use crate::scenario::simulate::peak;
 use crate::scenario::Simulation;
 use crate::{Error, Result};
 
+/// The `settle` column's words: settled to rest, settled without reaching rest (`--allow-unsettled`),
+/// no settle (`settle_s = 0`).
+pub const SETTLE_VERDICTS: [&str; 3] = ["at_rest", "not_at_rest", "no_settle"];
 /// The metrics of one run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Metrics {
@@ -178,11 +181,11 @@ pub fn metrics(s: &Simulation) -> Result<Metrics> {
     let lin = fit(std::slice::from_ref(&series), m.occupant_mass_kg, ModelKind::Linear, &o)?;
     let bil = fit(&[series], m.occupant_mass_kg, ModelKind::Bilinear, &o)?;
     Ok(Metrics {
-        settle: match (m.settle.ran, m.settle.reached_rest) {
-            (false, _) => "no_settle",
-            (true, true) => "at_rest",
-            (true, false) => "not_at_rest",
-        },
+        settle: SETTLE_VERDICTS[match (m.settle.ran, m.settle.reached_rest) {
+            (true, true) => 0,
+            (true, false) => 1,
+            (false, _) => 2,
+        }],
         settle_s: m.settle.settle_s,
         peak_cg_compression_m: m.peak_cg_compression_m,
         time_of_peak_s: m.time_of_peak_s,
