@@ -201,6 +201,25 @@ fn occupant_command() {
     let err = String::from_utf8_lossy(&r.stderr);
     assert!(err.contains("85-200 lb"), "{err}");
     assert!(!out.exists());
+    // inside the range, but a combination the regressions give no rigid body for: exit 2 naming the
+    // size and the segment (before: the message named `--occupant` and read as a range error)
+    let r = run(&[
+        "occupant",
+        "--sex",
+        "male",
+        "--weight-lb",
+        "118",
+        "--stature-in",
+        "62.17",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(r.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&r.stderr);
+    for n in ["118.00 lb with stature 62.17 in", "principal_moments", "combination of weight and stature"] {
+        assert!(err.contains(n), "`{n}` missing: {err}");
+    }
+    assert!(!out.exists());
     let r = run(&["occupant", "--sex", "male", "--percentile", "95", "--out", out.to_str().unwrap()]);
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     let o = egress::body::load_occupant(&out).unwrap();

@@ -111,14 +111,27 @@ pub fn root_position(semi: V3, centre: V3, lt_ypr: V3) -> Result<V3> {
     Ok([x, 0.0, z])
 }
 
-fn check(field: &str, ok: bool, what: impl FnOnce() -> String) -> Result<()> {
+/// Refuse a segment value the regressions give for subject `a` when it is not physical: each of the
+/// subject's weight and stature may lie inside GEBOD's input range while their combination lies too
+/// far from the bodies the regressions are fitted to (light and tall, or a male far from the two male
+/// bodies), so the error names the subject's size, not only the segment.
+fn check(a: &Anthropometry, field: &str, ok: bool, what: impl FnOnce() -> String) -> Result<()> {
     if ok {
         Ok(())
     } else {
+        let fitted = match a.sex {
+            Sex::Female => "eight female bodies of 62-68 in and 105-180 lb",
+            Sex::Male => "two male bodies near 66-69 in and 170-174 lb",
+        };
         Err(Error::invalid(
-            "--occupant size",
+            format!("occupant size {:.2} lb with stature {:.2} in ({})", a.weight_lb, a.stature_in, a.origin),
             field,
-            format!("{} (outside the regression's physical range)", what()),
+            format!(
+                "{}: GEBOD's regressions, fitted to {fitted}, give no physical segment at this \
+                 combination of weight and stature (each is inside GEBOD's input range); choose a \
+                 weight or stature nearer those bodies",
+                what()
+            ),
         ))
     }
 }
@@ -141,12 +154,13 @@ pub fn generate(a: &Anthropometry) -> Result<OccupantSpec> {
         let (r, m) = right_side(&s.name);
         let v = get(&format!("seg:{r}"))?;
         let (w, moments, semi) = (r6(v[0] * scale), v3(&v[1..4]), v3(&v[4..7]));
-        check(&format!("segments.{}.weight_lb", s.name), w > 0.0, || format!("weight {w:.3} lb"))?;
-        check(&format!("segments.{}.semi_axes_in", s.name), semi.iter().all(|&x| x > 0.0), || {
+        check(a, &format!("segments.{}.weight_lb", s.name), w > 0.0, || format!("weight {w:.3} lb"))?;
+        check(a, &format!("segments.{}.semi_axes_in", s.name), semi.iter().all(|&x| x > 0.0), || {
             format!("semi-axes {semi:?} in")
         })?;
         let [i1, i2, i3] = moments;
         check(
+            a,
             &format!("segments.{}.principal_moments_lb_in_s2", s.name),
             moments.iter().all(|&x| x > 0.0) && i1 + i2 >= i3 && i2 + i3 >= i1 && i1 + i3 >= i2,
             || format!("moments {moments:?} lb s^2 in are not a rigid body's"),
