@@ -212,3 +212,38 @@ fn pan_angle_pulse_scale_anchors_and_belts_are_first_class() {
         assert!((force(&base) - 25000.0 * LBF * e).abs() < 1e-9 * force(&base), "strain {e}");
     }
 }
+
+/// `seat check` refuses what `simulate` refuses, naming the seat file, the contact or belt and the
+/// function (before: check passed these seats with exit 0, and simulate's message named neither the
+/// file nor the contact).
+#[test]
+fn seat_check_refuses_what_a_run_refuses_naming_file_and_contact() {
+    let dir = std::env::temp_dir().join(format!("egress-seat-check-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let tower = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/seats/tower.ron")).unwrap();
+    let cases = [
+        (
+            "Table([(0.0, 0.0), (1.0, 60.0), (2.0, 200.0), (3.0, 800.0), (4.0, 2000.0)])",
+            "Table([(0.0, 0.0)])",
+            "`SEAT CUSHION`",
+        ),
+        ("form: Constant(0.5), d4: 1.0", "form: Constant(-0.5), d4: 1.0", "friction"),
+    ];
+    for (k, (from, to, needle)) in cases.iter().enumerate() {
+        assert!(tower.contains(from), "seats/tower.ron changed: update this test");
+        let file = dir.join(format!("bad{k}.ron"));
+        std::fs::write(&file, tower.replacen(from, to, 1)).unwrap();
+        for cmd in [
+            &["seat", "check", file.to_str().unwrap()][..],
+            &["simulate", "--seat", file.to_str().unwrap(), "--out", dir.join("r").to_str().unwrap()],
+        ] {
+            let out = std::process::Command::new(env!("CARGO_BIN_EXE_egress")).args(cmd).output().unwrap();
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(2), "{cmd:?}: {err}");
+            for n in [file.to_str().unwrap(), "plane_contacts LT", needle] {
+                assert!(err.contains(n), "{cmd:?}: `{n}` missing in {err}");
+            }
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

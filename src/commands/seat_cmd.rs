@@ -79,6 +79,9 @@ fn check(a: &CheckArgs) -> Result<()> {
     let seat = load_st(&a.seat)?;
     let occ = load_occ(a.occupant.name())?;
     let config = EjectionConfig::new(occ, seat)?;
+    // what `simulate` builds from it (force laws, friction, belts, motion), so that a seat this
+    // check passes is one a run accepts; no settle
+    build(&ScenarioSpec::default_for(a.occupant.name(), &a.seat), &a.seat)?;
     let rep = seat_report(&config.seat, &a.seat);
     let md = rep.markdown();
     if let Some(p) = &a.out {

@@ -121,8 +121,16 @@ fn force_function(f: &Function, y_scale: f64) -> Result<ForceFunction> {
     }
 }
 
-fn law(seat: &Seat, l: &BodyLaw, scale: f64) -> Result<ForceLaw> {
-    let f = |i: usize, s: f64| force_function(&seat.functions[i], s);
+/// Function `i` of the seat (`seat_src` its name or file) scaled by `y_scale`; an error names the
+/// file and the function.
+fn seat_function(seat: &Seat, seat_src: &str, i: usize, y_scale: f64) -> Result<ForceFunction> {
+    let f = &seat.functions[i];
+    force_function(f, y_scale)
+        .map_err(|e| Error::invalid(seat_src, format!("functions: id {} `{}`", f.id, f.name), e.to_string()))
+}
+
+fn law(seat: &Seat, seat_src: &str, l: &BodyLaw, scale: f64) -> Result<ForceLaw> {
+    let f = |i: usize, s: f64| seat_function(seat, seat_src, i, s);
     match l {
         BodyLaw::Classic { force, spike, r, g } => ForceLaw::hysteretic_fn(
             f(*force, scale)?,
@@ -207,7 +215,7 @@ pub fn build(spec: &ScenarioSpec, src: &str) -> Result<Scenario> {
         align_pin_axes(&bodies, &mut joints, &mut notes);
     }
     let (planes, pan) = seat_planes(seat, src)?;
-    let (plane_contacts, ellipsoid_contacts) = contacts(spec, seat, &planes, &pan, &ell_index, src)?;
+    let (plane_contacts, ellipsoid_contacts) = contacts(spec, seat, &planes, &pan, &ell_index)?;
     let count = |rule: EdgeRule| plane_contacts.iter().filter(|c| c.edges == rule).count();
     notes.push(format!(
         "plane contacts at their edges: {} over the plane's section clipped to its parallelogram, penetration below the clipped section's centroid (ATB's edge test, PLEDG), {} by the point test (force while the point of application projects inside), {} unbounded (plane_edges = {})",
@@ -440,15 +448,22 @@ fn contacts(
     planes: &[SeatPlane],
     pan: &[usize],
     ell_index: &EllipsoidIndex,
-    src: &str,
 ) -> Result<(Vec<PlaneContactDesc>, Vec<EllipsoidContactDesc>)> {
+    // errors name the seat file and the contact (the contacts are the seat's)
+    let seat_src = spec.seat.as_str();
     let own = |seg: &str, extra: Option<usize>| -> Result<usize> {
         match extra {
             None => Ok(0),
             Some(k) => ell_index.get(&k).filter(|(b, _)| b == seg).map(|(_, i)| *i).ok_or_else(|| {
-                Error::invalid(src, "contacts", format!("extra ellipsoid {k} does not belong to {seg}"))
+                Error::invalid(seat_src, "contacts", format!("extra ellipsoid {k} does not belong to {seg}"))
             }),
         }
+    };
+    let in_contact = |e: Error, list: &str, a: &str, b: &str| match e {
+        Error::Invalid { source_name, field, msg } if source_name == seat_src => {
+            Error::invalid(seat_src, format!("{list} {a} / {b}, {field}"), msg)
+        }
+        e => Error::invalid(seat_src, format!("{list} {a} / {b}"), e.to_string()),
     };
     let mut plane_contacts = Vec::new();
     for c in &seat.plane_contacts {
@@ -457,8 +472,10 @@ fn contacts(
             plane: planes[c.plane].name.clone(),
             body: c.segment.clone(),
             ellipsoid: own(&c.segment, c.ellipsoid)?,
-            law: law(seat, &c.law, scale)?,
-            friction: friction(seat, c.friction)?,
+            law: law(seat, seat_src, &c.law, scale)
+                .map_err(|e| in_contact(e, "plane_contacts", &c.segment, &planes[c.plane].name))?,
+            friction: friction(seat, c.friction)
+                .map_err(|e| in_contact(e, "plane_contacts", &c.segment, &planes[c.plane].name))?,
             rho: match spec.contact_point {
                 // ATB's PLELP: the point of application from the friction function's fifth value (E.2 D4)
                 ContactPoint::Deck => c.friction.map_or(0.0, |i| seat.functions[i].d4.clamp(0.0, 1.0)),
@@ -482,8 +499,10 @@ fn contacts(
                 ellipsoid_a: own(&c.segment_a, c.ellipsoid_a)?,
                 body_b: c.segment_b.clone(),
                 ellipsoid_b: own(&c.segment_b, c.ellipsoid_b)?,
-                law: law(seat, &c.law, 1.0)?,
-                friction: friction(seat, c.friction)?,
+                law: law(seat, seat_src, &c.law, 1.0)
+                    .map_err(|e| in_contact(e, "segment_contacts", &c.segment_a, &c.segment_b))?,
+                friction: friction(seat, c.friction)
+                    .map_err(|e| in_contact(e, "segment_contacts", &c.segment_a, &c.segment_b))?,
             });
         }
     }
@@ -516,10 +535,14 @@ fn harness(
                     surfaces.push(None);
                 } else {
                     let si = occ.segment_index(&p.segment).ok_or_else(|| {
-                        Error::invalid(src, format!("belt {}", b.name), format!("no segment `{}`", p.segment))
+                        Error::invalid(
+                            &spec.seat,
+                            format!("belt {}", b.name),
+                            format!("no segment `{}`", p.segment),
+                        )
                     })?;
                     let x = p.in_segment_m(&occ.segments[si].ellipsoid).ok_or_else(|| {
-                        Error::invalid(src, format!("belt {} point {i}", b.name), format!("location at the centre of {}'s ellipsoid: no radial projection onto its surface", p.segment))
+                        Error::invalid(&spec.seat, format!("belt {} point {i}", b.name), format!("location at the centre of {}'s ellipsoid: no radial projection onto its surface", p.segment))
                     })?;
                     let e = &occ.segments[si].ellipsoid;
                     surfaces.push(p.on_ellipsoid.then(|| {
@@ -543,8 +566,8 @@ fn harness(
                     BeltPointFriction::Coulomb { mu_along, .. } => PointFriction::Coulomb { mu: mu_along },
                 })
                 .collect();
-            let f = |i: usize| force_function(&seat.functions[i], 1.0);
-            let stretch = force_function(&seat.functions[b.force_strain], spec.belt_stiffness_scale)?;
+            let f = |i: usize| seat_function(seat, &spec.seat, i, 1.0);
+            let stretch = seat_function(seat, &spec.seat, b.force_strain, spec.belt_stiffness_scale)?;
             let spans = Belt::span_lengths(&xs);
             let slack = match spec.belt_pretension_n {
                 Some(t) => pretension_slack(&stretch, t, spans.iter().sum())
@@ -556,7 +579,8 @@ fn harness(
                 None,
                 b.r.map(f).transpose()?.unwrap_or(ForceFunction::constant(1.0)?),
                 b.g.map(f).transpose()?.unwrap_or(ForceFunction::constant(0.0)?),
-            )?;
+            )
+            .map_err(|e| Error::invalid(&spec.seat, format!("belt {} law", b.name), e.to_string()))?;
             let length: f64 = spans.iter().sum();
             if !(slack.is_finite() && slack > -length) {
                 let (from, field) = match (spec.belt_pretension_n, spec.belt_slack_m) {
@@ -579,7 +603,7 @@ fn harness(
             }
             let belt = Belt::new(bl, spans, slack, friction)
                 .and_then(|belt| if spec.belt_lift_off { belt.with_surfaces(surfaces) } else { Ok(belt) })
-                .map_err(|e| Error::invalid(src, format!("belt {}", b.name), e.to_string()))?;
+                .map_err(|e| Error::invalid(&spec.seat, format!("belt {}", b.name), e.to_string()))?;
             belts.push(BeltDesc { name: b.name.clone(), points: pts, belt });
         }
         notes.push(if spec.belt_lift_off {
