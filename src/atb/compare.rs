@@ -8,6 +8,9 @@
 //! also compared as a 3-D path: each side's displacement from its first sample, the RMS of the 3-D
 //! difference as a percentage of the reference's peak excursion, over the whole window and over its
 //! first 0.2 s.
+//!
+//! A percentage of a base that is 0 (a reference peak of 0, a reference at 0 throughout, a C.G. that
+//! does not move) has no value: it is `None` (null in JSON) and the Markdown says `n/a` and why.
 
 use std::path::Path;
 
@@ -97,9 +100,19 @@ fn at(t: &[f64], v: &[f64], x: f64) -> f64 {
     v[i] + (v[i + 1] - v[i]) * w
 }
 
-/// Largest value and its time.
+/// Largest value and its time (`t` and `v` not empty).
 fn peak(t: &[f64], v: &[f64]) -> (f64, f64) {
-    v.iter().zip(t).fold((f64::MIN, 0.0), |b, (x, s)| if *x > b.0 { (*x, *s) } else { b })
+    v.iter().zip(t).skip(1).fold((v[0], t[0]), |b, (x, s)| if *x > b.0 { (*x, *s) } else { b })
+}
+
+/// `100 x / base`, or `None` when `base` is 0.
+fn pct(x: f64, base: f64) -> Option<f64> {
+    (base != 0.0).then(|| 100.0 * x / base)
+}
+
+/// A percentage for the Markdown (`format` applied to a value), or `n/a (why)`.
+fn pct_text(p: Option<f64>, format: fn(f64) -> String, why: &str) -> String {
+    p.map_or_else(|| format!("n/a ({why})"), format)
 }
 
 /// One compared channel.
@@ -107,14 +120,17 @@ fn peak(t: &[f64], v: &[f64]) -> (f64, f64) {
 pub struct ChannelDiff {
     /// Column name.
     pub channel: String,
-    /// RMS of run - reference over the common window, % of the reference's peak magnitude.
-    pub rms_pct_of_peak: f64,
+    /// RMS of run - reference over the common window [unit].
+    pub rms_diff: f64,
+    /// `rms_diff`, % of the reference's peak magnitude; `None`
+    /// when the reference is 0 throughout.
+    pub rms_pct_of_peak: Option<f64>,
     /// Reference peak (largest value) and its time [unit, s].
     pub reference_peak: (f64, f64),
     /// Run peak (largest value) and its time [unit, s], within the common window.
     pub run_peak: (f64, f64),
-    /// (run peak - reference peak) / reference peak, %.
-    pub peak_diff_pct: f64,
+    /// (run peak - reference peak) / |reference peak|, %; `None` when the reference peak is 0.
+    pub peak_diff_pct: Option<f64>,
 }
 
 /// The 3-D whole-body C.G. path comparison.
@@ -124,10 +140,10 @@ pub struct CgPathDiff {
     pub reference_peak_excursion_m: f64,
     /// RMS of the 3-D difference of the two displacement paths over the common window \[m\].
     pub rms_m: f64,
-    /// `rms_m` as % of the reference's peak excursion.
-    pub rms_pct: f64,
+    /// `rms_m` as % of the reference's peak excursion; `None` when the reference does not move.
+    pub rms_pct: Option<f64>,
     /// The same over the first 0.2 s, %.
-    pub rms_pct_first_0_2_s: f64,
+    pub rms_pct_first_0_2_s: Option<f64>,
 }
 
 /// A run against a reference.
@@ -147,7 +163,8 @@ pub struct Comparison {
     pub missing_in_run: Vec<String>,
 }
 
-/// Compare `run` with `reference`.
+/// Compare `run` with `reference`: an input error when they have no common time window, no
+/// reference sample in it, or no channel in common.
 pub fn compare(run: &Table, reference: &Table) -> Result<Comparison> {
     let (tr, tf) = (run.time(), reference.time());
     let (t0, t1) = (tr[0].max(tf[0]), tr[tr.len() - 1].min(tf[tf.len() - 1]));
@@ -155,6 +172,12 @@ pub fn compare(run: &Table, reference: &Table) -> Result<Comparison> {
         return Err(Error::input(&run.source, format!("no common time window with {}", reference.source)));
     }
     let idx: Vec<usize> = (0..tf.len()).filter(|&i| tf[i] >= t0 && tf[i] <= t1).collect();
+    if idx.is_empty() {
+        return Err(Error::input(
+            &reference.source,
+            format!("no sample in the time window it shares with {} ({t0}-{t1} s)", run.source),
+        ));
+    }
     let cg_names = ["cg_x[m]", "cg_y[m]", "cg_z[m]"];
     let cg_path = match (cg_names.map(|n| run.column(n)), cg_names.map(|n| reference.column(n))) {
         ([Some(rx), Some(ry), Some(rz)], [Some(fx), Some(fy), Some(fz)]) => {
@@ -175,12 +198,11 @@ pub fn compare(run: &Table, reference: &Table) -> Result<Comparison> {
                 }
             }
             let rms = (s / n as f64).sqrt();
-            let pct = |x: f64| if peak_ex > 0.0 { 100.0 * x / peak_ex } else { f64::NAN };
             Some(CgPathDiff {
                 reference_peak_excursion_m: peak_ex,
                 rms_m: rms,
-                rms_pct: pct(rms),
-                rms_pct_first_0_2_s: pct((s2 / n2.max(1) as f64).sqrt()),
+                rms_pct: pct(rms, peak_ex),
+                rms_pct_first_0_2_s: pct((s2 / n2.max(1) as f64).sqrt(), peak_ex),
             })
         }
         _ => None,
@@ -201,18 +223,31 @@ pub fn compare(run: &Table, reference: &Table) -> Result<Comparison> {
         let rs: Vec<f64> = ts.iter().map(|&t| at(tr, rv, t)).collect();
         let mag = fs.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         let rms = (fs.iter().zip(&rs).map(|(a, b)| (b - a).powi(2)).sum::<f64>() / fs.len() as f64).sqrt();
-        let win: Vec<(f64, f64)> =
-            tr.iter().zip(rv).filter(|(t, _)| **t >= t0 && **t <= t1).map(|(t, v)| (*t, *v)).collect();
-        let (wt, wv): (Vec<f64>, Vec<f64>) = win.into_iter().unzip();
-        let rp = peak(&wt, &wv);
+        let (wt, wv): (Vec<f64>, Vec<f64>) =
+            tr.iter().zip(rv).filter(|(t, _)| **t >= t0 && **t <= t1).map(|(t, v)| (*t, *v)).unzip();
+        // a run sampled more coarsely than the window: its values interpolated at the reference's times
+        let rp = if wt.is_empty() { peak(&ts, &rs) } else { peak(&wt, &wv) };
         let fp = peak(&ts, &fs);
         channels.push(ChannelDiff {
             channel: name.clone(),
-            rms_pct_of_peak: if mag > 0.0 { 100.0 * rms / mag } else { f64::NAN },
+            rms_diff: rms,
+            rms_pct_of_peak: pct(rms, mag),
             reference_peak: fp,
             run_peak: rp,
-            peak_diff_pct: if fp.0 != 0.0 { 100.0 * (rp.0 - fp.0) / fp.0.abs() } else { f64::NAN },
+            peak_diff_pct: pct(rp.0 - fp.0, fp.0.abs()),
         });
+    }
+    if channels.is_empty() && cg_path.is_none() {
+        let names: Vec<&str> = run.names.iter().map(String::as_str).filter(|n| *n != "time[s]").collect();
+        let more = if names.len() > 6 { format!(", ... ({} in all)", names.len()) } else { String::new() };
+        return Err(Error::input(
+            &reference.source,
+            format!(
+                "no channel matches the run's ({}): the run has {}{more}; a channel is compared when both tables have its column, named alike (the C.G. needs all of cg_x[m], cg_y[m], cg_z[m])",
+                run.source,
+                names[..names.len().min(6)].join(", ")
+            ),
+        ));
     }
     Ok(Comparison {
         run: run.source.clone(),
@@ -231,26 +266,30 @@ impl Comparison {
             "{label_run}: `{}`\n{label_ref}: `{}`\nwindow {:.4}-{:.4} s\n\n",
             self.run, self.reference, self.window_s.0, self.window_s.1
         );
+        let one_decimal: fn(f64) -> String = |p| format!("{p:.1} %");
         if let Some(c) = &self.cg_path {
+            let why = "reference excursion 0";
             s.push_str(&format!(
-                "Whole-body C.G. path (seat frame, displacement from the first sample): RMS of the 3-D difference {:.1} mm = **{:.1} %** of {label_ref}'s peak excursion {:.1} mm ({:.1} % over the first 0.2 s)\n\n",
+                "Whole-body C.G. path (seat frame, displacement from the first sample): RMS of the 3-D difference {:.1} mm = **{}** of {label_ref}'s peak excursion {:.1} mm ({} over the first 0.2 s)\n\n",
                 c.rms_m * 1e3,
-                c.rms_pct,
+                pct_text(c.rms_pct, one_decimal, why),
                 c.reference_peak_excursion_m * 1e3,
-                c.rms_pct_first_0_2_s
+                pct_text(c.rms_pct_first_0_2_s, one_decimal, why)
             ));
         }
         s.push_str(&format!("| channel | {label_ref} peak (at s) | {label_run} peak (at s) | peak diff | RMS diff, % of peak |\n|---|---|---|---|---|\n"));
         for c in &self.channels {
+            let peaks_why = if c.run_peak.0 == 0.0 { "both peaks 0" } else { "reference peak 0" };
+            let rms_why = if c.rms_diff == 0.0 { "both 0 throughout" } else { "reference 0 throughout" };
             s.push_str(&format!(
-                "| {} | {:.4} ({:.4}) | {:.4} ({:.4}) | {:+.1} % | {:.1} % |\n",
+                "| {} | {:.4} ({:.4}) | {:.4} ({:.4}) | {} | {} |\n",
                 c.channel,
                 c.reference_peak.0,
                 c.reference_peak.1,
                 c.run_peak.0,
                 c.run_peak.1,
-                c.peak_diff_pct,
-                c.rms_pct_of_peak
+                pct_text(c.peak_diff_pct, |p| format!("{p:+.1} %"), peaks_why),
+                pct_text(c.rms_pct_of_peak, one_decimal, rms_why)
             ));
         }
         if !self.missing_in_run.is_empty() {
