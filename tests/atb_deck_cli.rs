@@ -62,8 +62,8 @@ fn simulate_atb_runs_the_deck_as_the_hand_files_with_no_settle() {
     );
 }
 
-/// Exit 2 and one stderr line holding every needle.
-fn refused(args: &[&str], needles: &[&str]) {
+/// Exit 2 and one stderr line holding every needle; that line.
+fn refused(args: &[&str], needles: &[&str]) -> String {
     let out = egress(args);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
@@ -71,21 +71,28 @@ fn refused(args: &[&str], needles: &[&str]) {
     for n in needles {
         assert!(err.contains(n), "`{err}` lacks `{n}`");
     }
+    err.to_string()
+}
+
+/// The lines of ejection.lin.
+fn ejection_lines() -> Vec<String> {
+    std::fs::read_to_string(format!("{DECKS}/ejection.lin")).unwrap().lines().map(String::from).collect()
+}
+
+/// ejection.lin with line `line` (1-based) replaced by `text`, written to a temporary `name`.
+fn ejection_with(line: usize, text: &str, name: &str) -> PathBuf {
+    let mut l = ejection_lines();
+    l[line - 1] = text.to_string();
+    let p = tmp(name);
+    std::fs::write(&p, l.join("\n")).unwrap();
+    p
 }
 
 /// A deck asking for what egress does not model: the line, the card and the field are named.
 #[test]
 fn unsupported_cards_exit_2_naming_line_card_and_field() {
-    let text = std::fs::read_to_string(format!("{DECKS}/ejection.lin")).unwrap();
-    let lines: Vec<&str> = text.lines().collect();
-    // The deck with line `line` replaced by `text`.
-    let with = |line: usize, text: &str, name: &str| -> PathBuf {
-        let mut l = lines.clone();
-        l[line - 1] = text;
-        let p = tmp(name);
-        std::fs::write(&p, l.join("\n")).unwrap();
-        p
-    };
+    let lines = ejection_lines();
+    let with = ejection_with;
     assert!(
         lines[294].ends_with("Card D.1.a")
             && lines[6].ends_with("Card B.1")
@@ -107,11 +114,59 @@ fn unsupported_cards_exit_2_naming_line_card_and_field() {
     );
     // A field that is not a number.
     let bad_line = lines[7].replacen("34.7700000", "34.77x", 1);
+    assert_ne!(bad_line, lines[7]);
     let bad = with(8, &bad_line, "bad.lin");
     refused(
         &["atb", "import", bad.to_str().unwrap(), "--out", out.to_str().unwrap()],
         &["bad.lin:8", "card B.2.a field 2 (weight)", "`34.77x` is not a number"],
     );
+}
+
+/// A deck whose values egress reads but its occupant or seat validation (what `simulate` checks when
+/// it loads the files) refuses: `atb import` exits 2 naming the deck line, the card and the field,
+/// writes nothing, and `simulate --atb` says the same (not a staging file of its run).
+#[test]
+fn values_the_validation_refuses_exit_2_at_import_naming_line_card_and_field() {
+    let lines = ejection_lines();
+    assert!(
+        lines[7].starts_with(" \"LT\"")
+            && lines[8].starts_with(" \"CT\"")
+            && lines[22].starts_with(" \"SEAT\"")
+            && lines[53].ends_with("Card B.4.a")
+            && lines[68].ends_with("Card B.5.a")
+            && lines[466].ends_with("Card E.7.c")
+            && lines[477].ends_with("Card F.1.b")
+    );
+    // (line, what the line becomes, file name, what stderr says)
+    let changed = |line: usize, from: &str, to: &str| {
+        let l = lines[line - 1].replacen(from, to, 1);
+        assert_ne!(l, lines[line - 1], "line {line} has no `{from}`");
+        l
+    };
+    let cases = [
+        (8, changed(8, "34.7700000", "-34.7700000"), "w_neg.lin", vec!["w_neg.lin:8: card B.2.a field 2 (segment LT weight = -34.7700000)", "mass must be > 0"]),
+        (8, changed(8, "34.7700000", "0.0"), "w_zero.lin", vec!["w_zero.lin:8: card B.2.a field 2 (segment LT weight = 0.0)", "mass must be > 0"]),
+        (9, changed(9, "0.2300000", "0.0000000"), "i_zero.lin", vec!["i_zero.lin:9: card B.2.a fields 3-5 (segment CT principal moments Ixx, Iyy, Izz = 0.4160000 0.0000000 0.5860000)", "principal moments must be > 0"]),
+        (9, changed(9, "4.8090000", "-4.8090000"), "axis_neg.lin", vec!["axis_neg.lin:9: card B.2.a fields 6-8 (segment CT ellipsoid semi-axes = -4.8090000 6.6730000 4.1450000)", "semi-axes must be > 0"]),
+        (23, changed(23, "154.2500000", "-154.2500000"), "seat_neg.lin", vec!["seat_neg.lin:23: card B.2.a field 2 (seat segment SEAT weight = -154.2500000)", "mass must be > 0"]),
+        (54, changed(54, "5.00000000000", "-5.00000000000"), "stop_neg.lin", vec!["stop_neg.lin:54: card B.4.a field 5 (joint P flexure stop = -5.00000000000)", "must be >= 0"]),
+        (69, changed(69, "2.6200000", "-2.6200000"), "visc_neg.lin", vec!["visc_neg.lin:69: card B.5.a field 1 (joint P viscous = -2.6200000)", "must be >= 0"]),
+        (468, changed(468, "0.1500000000E+02", "-0.1500000000E+02"), "torque_neg.lin", vec!["torque_neg.lin:468: card E.7.d field 2 (joint-torque function 8 row 1 torque = -0.1500000000E+02)"]),
+        (478, changed(478, "   14    1    0 Card", "   14   -3    0 Card"), "edge.lin", vec!["edge.lin:478: card F.1.b field 10 (contact of LT with plane 1 edge test = -3)", "not modelled"]),
+    ];
+    for (line, text, name, needles) in &cases {
+        let deck = ejection_with(*line, text, name);
+        let out = tmp(&format!("{name}-out"));
+        refused(&["atb", "import", deck.to_str().unwrap(), "--out", out.to_str().unwrap()], needles);
+        assert!(!out.exists(), "{name}: nothing is written for a refused deck");
+    }
+    // `simulate --atb`: the same error, not one about a file in its run's staging folder
+    let deck = ejection_with(cases[0].0, &cases[0].1, "w_neg.lin");
+    let out = tmp("w_neg-run");
+    let err =
+        refused(&["simulate", "--atb", deck.to_str().unwrap(), "--out", out.to_str().unwrap()], &cases[0].3);
+    assert!(!err.contains(".egress-") && !err.contains("occupant.ron"), "{err}");
+    assert!(!out.exists());
 }
 
 /// Columns of a CSV by name.

@@ -128,6 +128,22 @@ pub struct Card<'a> {
     values: Vec<(usize, Token)>,
 }
 
+/// How an error names fields `fields` (0-based) of card `card`: `card B.2.a field 2 (weight): msg`,
+/// `card B.2.a fields 3-5 (Ixx, Iyy, Izz): msg`.
+pub fn field_message(
+    card: &str,
+    fields: std::ops::Range<usize>,
+    what: &str,
+    msg: impl std::fmt::Display,
+) -> String {
+    let numbers = if fields.len() > 1 {
+        format!("fields {}-{}", fields.start + 1, fields.end)
+    } else {
+        format!("field {}", fields.start + 1)
+    };
+    format!("card {card} {numbers} ({what}): {msg}")
+}
+
 /// Tags as the decks write them: `B.2.a`, `b.2.A`, `A.1b` all name the same card as `A.1.b`.
 fn same_card(tag: &str, want: &str) -> bool {
     let norm = |s: &str| s.chars().filter(|c| *c != '.').collect::<String>().to_ascii_lowercase();
@@ -238,10 +254,24 @@ impl Card<'_> {
         self.values.is_empty()
     }
 
+    /// The deck file.
+    pub fn file(&self) -> &str {
+        self.file
+    }
+
+    /// Each value's deck line and its text as written (a string in double quotes).
+    pub fn written(&self) -> Vec<(usize, String)> {
+        let text = |t: &Token| match t {
+            Token::Text(s) => format!("\"{s}\""),
+            Token::Bare(s) => s.clone(),
+        };
+        self.values.iter().map(|(l, t)| (*l, text(t))).collect()
+    }
+
     /// An input error about field `i` (1-based in the message) named `what`.
     pub fn error(&self, i: usize, what: &str, msg: impl std::fmt::Display) -> Error {
         let line = self.values.get(i).map(|(l, _)| *l).unwrap_or(self.line);
-        Error::input_at(self.file, line, format!("card {} field {} ({what}): {msg}", self.card, i + 1))
+        Error::input_at(self.file, line, field_message(&self.card, i..i + 1, what, msg))
     }
 
     /// An input error about the card as a whole.

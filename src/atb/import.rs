@@ -1,7 +1,9 @@
 //! An ATB deck -> egress's occupant, seat and run specs, by the rules the hand transcriptions
 //! (`seats/aces2.ron`, `occupants/atb-95m.ron`) follow; `validation/atb/cards.md` tables them card by
 //! card. A card or field value egress does not model is refused ([`crate::Error::Input`], exit 2)
-//! with the deck line, the card and the field.
+//! with the deck line, the card and the field. What it makes is then checked as `simulate` checks
+//! the files when it loads them ([`crate::body::validate`]); a value that check refuses is reported
+//! at its deck line, card and field too ([`super::origin`]), and nothing is written.
 //!
 //! Segment numbers follow ATB: body segments 1..NSEG (B.2), then the vehicles' new segments (C.2.a
 //! driven segment NVEH + 1, or 0 for the primary vehicle, which ends card group C), then the ground
@@ -15,7 +17,9 @@ use nalgebra::Rotation3;
 
 use super::body::{Body, JointCards, SegmentCards};
 use super::deck::{Card, Cursor, Deck};
+use super::origin::{self as o, Origins, Place};
 use crate::body::spec::*;
+use crate::body::validate;
 use crate::units::DEG;
 use crate::{Error, Result};
 
@@ -74,6 +78,8 @@ struct Vehicle {
     title: String,
     /// Deck line of its C.2.a card.
     line: usize,
+    /// Its C.2.a card.
+    c2a: Place,
     /// The segment it drives.
     segment: usize,
     motion: Motion,
@@ -122,10 +128,45 @@ struct RawFunction {
     d4: f64,
 }
 
+/// The cards a body was read from: B.1, each segment's B.2.a, each joint's B.3.a, B.4.a and B.5.a.
+struct BodyPlaces {
+    b1: Place,
+    segments: Vec<Place>,
+    joints: Vec<[Place; 3]>,
+}
+
+impl BodyPlaces {
+    /// The cards of a GEBOD body file (fixed columns; the B.5 lines are not kept).
+    fn fixed(body: &Body) -> BodyPlaces {
+        let f = |card: &str, line: usize| Place::fixed(&body.file, card, Some(line));
+        BodyPlaces {
+            b1: f("B.1", 1),
+            segments: body.segments.iter().map(|s| f("B.2", s.line)).collect(),
+            joints: body
+                .joints
+                .iter()
+                .map(|j| [f("B.3", j.line), f("B.4", j.spring_line), Place::fixed(&body.file, "B.5", None)])
+                .collect(),
+        }
+    }
+}
+
+/// A joint-torque function (cards E.7) and its cards: E.7.a, E.7.b, E.7.c and the E.7.d rows.
+struct TorqueFunction {
+    spec: TorqueFunctionSpec,
+    cards: [Place; 3],
+    rows: Vec<Place>,
+}
+
 /// The deck as it is read: what the later cards refer to.
 struct Reader<'a> {
     file: String,
     body: Body,
+    /// The cards of `body`.
+    places: BodyPlaces,
+    /// Where the occupant's and the seat's fields come from.
+    occupant_origins: Origins,
+    seat_origins: Origins,
     vehicles: Vec<Vehicle>,
     /// The ground's segment number.
     ground: usize,
@@ -146,12 +187,15 @@ struct Reader<'a> {
 /// and joints; its segments must carry the deck occupant's names in the deck's order.
 pub fn import(deck: &Deck, body: Option<&Body>) -> Result<Imported> {
     let mut cur = deck.cursor();
-    let (title, run, deck_body) = read_ab(&mut cur)?;
+    let (title, run, deck_body, places) = read_ab(&mut cur)?;
     let nseg = deck_body.segments.len();
     let (vehicles, ground) = read_c(&mut cur, nseg)?;
     let mut r = Reader {
         file: deck.file.clone(),
         body: deck_body,
+        places,
+        occupant_origins: Origins::default(),
+        seat_origins: Origins::default(),
         vehicles,
         ground,
         seat: None,
@@ -162,6 +206,9 @@ pub fn import(deck: &Deck, body: Option<&Body>) -> Result<Imported> {
         cur,
     };
     let (occupant, seat) = r.read_rest(body)?;
+    // what `simulate` checks when it loads the files, reported at the cards the values came from
+    r.occupant_origins.check(&r.file, "occupant", validate::occupant(&r.file, &occupant))?;
+    r.seat_origins.check(&r.file, "seat", validate::seat(&r.file, &seat))?;
     Ok(Imported { title, occupant, seat, run })
 }
 
@@ -172,7 +219,7 @@ pub fn import_deck(deck: &std::path::Path, body: Option<&std::path::Path>) -> Re
 }
 
 /// Cards A and B.
-fn read_ab(cur: &mut Cursor) -> Result<(String, RunControl, Body)> {
+fn read_ab(cur: &mut Cursor) -> Result<(String, RunControl, Body, BodyPlaces)> {
     cur.card("A.1.a")?.text(0, "date")?;
     let title = cur.card("A.1.b")?.text(0, "title")?.trim().to_string();
     cur.card("A.1.c")?.text(0, "title")?;
@@ -216,8 +263,10 @@ fn read_ab(cur: &mut Cursor) -> Result<(String, RunControl, Body)> {
         segments: Vec::new(),
         joints: Vec::new(),
     };
+    let mut places = BodyPlaces { b1: Place::of(&b1), segments: Vec::new(), joints: Vec::new() };
     for _ in 0..nseg {
         let c = cur.card("B.2.a")?;
+        places.segments.push(Place::of(&c));
         let axes_ypr = if c.int(11, "define rotation")? != 0 {
             cur.card("B.2.b")?.v3(0, "principal yaw, pitch, roll")?
         } else {
@@ -241,6 +290,8 @@ fn read_ab(cur: &mut Cursor) -> Result<(String, RunControl, Body)> {
         a.zero(10, "tension lock force", "joint locks")?;
         a.zero(11, "compression lock force", "joint locks")?;
         let b = cur.card("B.3.b")?;
+        // B.3.a for now in all three: the joint's B.4.a and B.5.a cards come after every B.3
+        places.joints.push([Place::of(&a), Place::of(&a), Place::of(&a)]);
         for (i, what) in [(6, "precession centre"), (7, "nutation centre"), (8, "spin centre")] {
             b.zero(i, what, "Euler-joint centres")?;
         }
@@ -272,6 +323,7 @@ fn read_ab(cur: &mut Cursor) -> Result<(String, RunControl, Body)> {
         let c = cur.card("B.4.a")?;
         body.joints[j].spring = c.f64s(0, 10, "joint spring")?.try_into().expect("10 values");
         body.joints[j].spring_line = c.line;
+        places.joints[j][1] = Place::of(&c);
     }
     for j in 0..njnt {
         let c = cur.card("B.5.a")?;
@@ -284,11 +336,12 @@ fn read_ab(cur: &mut Cursor) -> Result<(String, RunControl, Body)> {
             c.zero(i, what, "joint locks")?;
         }
         body.joints[j].viscous = c.v3(0, "viscous, Coulomb, Coulomb angular velocity")?;
+        places.joints[j][2] = Place::of(&c);
     }
     for _ in 0..nseg {
         cur.card("B.6")?;
     }
-    Ok((title, run, body))
+    Ok((title, run, body, places))
 }
 
 /// Cards C: the vehicles in deck order, and the ground's segment number.
@@ -415,7 +468,7 @@ fn read_c(cur: &mut Cursor, nseg: usize) -> Result<(Vec<Vehicle>, usize)> {
         } else {
             return Err(refuse(&a, 8, "interpolated points", "0: a half-sine pulse (vehicle option 1)"));
         };
-        vehicles.push(Vehicle { title, line: a.line, segment, motion });
+        vehicles.push(Vehicle { title, line: a.line, c2a: Place::of(&a), segment, motion });
         if driven == 0 {
             return Ok((vehicles, nveh + 1));
         }
@@ -613,14 +666,21 @@ impl<'a> Reader<'a> {
             return Err(refuse(&d1, 6, "NHRNSS", format!("{nharness} harnesses (egress reads one)")));
         }
         let mut planes = Vec::with_capacity(npl);
-        for _ in 0..npl {
+        for i in 0..npl {
             let a = self.cur.card("D.2.a")?;
             let points = [
                 self.cur.card("D.2.b")?.v3(0, "point 1")?,
                 self.cur.card("D.2.c")?.v3(0, "point 2")?,
                 self.cur.card("D.2.d")?.v3(0, "point 3")?,
             ];
-            planes.push((id(&a, 0, "plane id")?, a.text(1, "title")?, points));
+            let (plane, title) = (id(&a, 0, "plane id")?, a.text(1, "title")?);
+            self.seat_origins.add(
+                format!("planes[{i}]."),
+                &Place::of(&a),
+                format!("plane {plane} \"{title}\""),
+                o::D2A,
+            );
+            planes.push((plane, title, points));
         }
         let mut extras = Vec::with_capacity(nelp);
         for _ in 0..nelp {
@@ -630,7 +690,13 @@ impl<'a> Reader<'a> {
             }
             let e = id(&c, 0, "ellipsoid id")?;
             self.extra_ids.push(e);
-            extras.push((e, c.v3(1, "semi-axes")?, c.v3(4, "centre")?, c.v3(7, "yaw, pitch, roll")?));
+            extras.push((
+                e,
+                c.v3(1, "semi-axes")?,
+                c.v3(4, "centre")?,
+                c.v3(7, "yaw, pitch, roll")?,
+                Place::of(&c),
+            ));
         }
         let nseg = self.body.segments.len();
         let d7 = self.cur.values("D.7", nseg)?;
@@ -684,34 +750,47 @@ impl<'a> Reader<'a> {
             let e2 = self.cur.card("E.2")?;
             let d = e2.f64s(0, 5, "D0..D4")?;
             e2.zero(3, "D3", "a function option")?;
-            let form = if d[1] == 0.0 {
-                FormSpec::Constant(d[2])
+            let (e2_place, name) = (Place::of(&e2), e1.text(1, "title")?);
+            let (form, form_place, form_fields) = if d[1] == 0.0 {
+                (FormSpec::Constant(d[2]), e2_place.clone(), o::E2_CONSTANT)
             } else if d[1] > 0.0 {
                 e2.zero(2, "D2", "a function option")?;
-                FormSpec::Polynomial {
+                let form = FormSpec::Polynomial {
                     coefficients: self.cur.card("E.3")?.f64s(0, 6, "coefficients")?,
                     x_min: d[0],
                     x_max: d[1],
-                }
+                };
+                (form, e2_place.clone(), o::E2_RANGE)
             } else {
                 e2.zero(2, "D2", "a function option")?;
-                let n = count(&self.cur.card("E.4.a")?, 0, "number of points")?;
+                let e4a = self.cur.card("E.4.a")?;
+                let n = count(&e4a, 0, "number of points")?;
                 let p = self.cur.values("E.4.b", 2 * n)?;
-                FormSpec::Table(
-                    (0..n)
-                        .map(|k| Ok((p.f64(2 * k, "x")?, p.f64(2 * k + 1, "y")?)))
-                        .collect::<Result<_>>()?,
-                )
+                let points = (0..n)
+                    .map(|k| Ok((p.f64(2 * k, "x")?, p.f64(2 * k + 1, "y")?)))
+                    .collect::<Result<_>>()?;
+                let (place, fields) =
+                    if n == 0 { (Place::of(&e4a), o::E4A) } else { (Place::of(&p), o::E4B) };
+                (FormSpec::Table(points), place, fields)
             };
-            out.push(RawFunction { id, name: e1.text(1, "title")?, form, d4: d[4] });
+            let (path, label) = (format!("functions[{}]", out.len()), format!("function {id} \"{name}\""));
+            let origins = &mut self.seat_origins;
+            origins.add(format!("{path}."), &Place::of(&e1), &label, o::E1);
+            origins.add(format!("{path}.d4"), &e2_place, &label, o::E2_D4);
+            origins.add(format!("{path}.form"), &form_place, &label, form_fields);
+            out.push(RawFunction { id, name, form, d4: d[4] });
         }
     }
 
     fn read_wind_functions(&mut self, n: usize) -> Result<Vec<WindPressureSpec>> {
         let mut out = Vec::with_capacity(n);
-        for _ in 0..n {
+        for i in 0..n {
             let a = self.cur.card("E.6.a")?;
             let b = self.cur.card("E.6.b")?;
+            let path = format!("wind.pressures[{i}].");
+            let label = format!("wind function {}", id(&a, 0, "function id")?);
+            self.seat_origins.add(format!("{path}id"), &Place::of(&a), &label, o::E6A);
+            self.seat_origins.add(&path, &Place::of(&b), &label, o::E6B);
             let reference = count(&b, 4, "reference segment")?;
             if reference != 0 && reference != self.ground {
                 return Err(refuse(
@@ -734,8 +813,20 @@ impl<'a> Reader<'a> {
                     velocity_segment: self.body_name(&b, 3, count(&b, 3, "velocity segment")?)?,
                 }
             } else {
-                let n = count(&self.cur.card("E.6.c")?, 0, "number of time points")?;
+                let c = self.cur.card("E.6.c")?;
+                let n = count(&c, 0, "number of time points")?;
                 let t = self.cur.values("E.6.d", 4 * n)?;
+                self.seat_origins.add(format!("{path}rows_s_psi"), &Place::of(&c), &label, o::E6C);
+                for k in 0..n {
+                    let row = format!("{path}rows_s_psi[{k}]");
+                    self.seat_origins.add_shifted(
+                        row,
+                        &Place::of(&t),
+                        format!("{label} row {}", k + 1),
+                        o::E6D,
+                        4 * k,
+                    );
+                }
                 let rows = (0..n)
                     .map(|k| {
                         Ok([
@@ -753,7 +844,7 @@ impl<'a> Reader<'a> {
         Ok(out)
     }
 
-    fn read_torque_functions(&mut self) -> Result<Vec<TorqueFunctionSpec>> {
+    fn read_torque_functions(&mut self) -> Result<Vec<TorqueFunction>> {
         let mut out = Vec::new();
         if self.cur.peek_tag().is_some_and(|t| !t.to_ascii_lowercase().starts_with("e.7")) {
             return Ok(out);
@@ -783,8 +874,10 @@ impl<'a> Reader<'a> {
             }
             let n = n_theta.unsigned_abs() as usize;
             let mut rows = Vec::with_capacity(n_phi);
+            let mut row_places = Vec::with_capacity(n_phi);
             for i in 0..n_phi {
                 let r = self.cur.values("E.7.d", n)?;
+                row_places.push(Place::of(&r));
                 let (theta0, rest) = (
                     Some(r.f64(0, "theta0")?),
                     Some(r.f64s(1, n - 1, if n_theta > 0 { "torque" } else { "coefficient" })?),
@@ -801,13 +894,18 @@ impl<'a> Reader<'a> {
                     polynomial_n_m_per_rad_n: None,
                 });
             }
-            out.push(TorqueFunctionSpec {
+            let spec = TorqueFunctionSpec {
                 id,
                 name: a.text(1, "title")?,
                 d: [0.0; 5],
                 n_theta: n_theta as i32,
                 n_phi,
                 rows,
+            };
+            out.push(TorqueFunction {
+                spec,
+                cards: [Place::of(&a), Place::of(&b), Place::of(&c)],
+                rows: row_places,
             });
         }
     }
@@ -836,9 +934,14 @@ impl<'a> Reader<'a> {
             };
             self.own(&c, 1, plane, owner)?;
             let k = count(&c, 2, "contact segment")?;
+            let segment = self.body_name(&c, 2, k)?;
+            let label = format!("contact of {segment} with plane {plane}");
+            let (path, place) = (format!("plane_contacts[{}].", out.len()), Place::of(&c));
+            self.seat_origins.add(&path, &place, &label, o::F1B);
+            self.seat_origins.add(path, &place, label, o::CONTACT_LAW);
             out.push(PlaneContactSpec {
                 plane,
-                segment: self.body_name(&c, 2, k)?,
+                segment,
                 ellipsoid: self.ellipsoid(&c, 3, k)?,
                 law: self.law(&c, 4)?,
                 friction: self.friction(&c, 8)?,
@@ -856,14 +959,19 @@ impl<'a> Reader<'a> {
         for _ in 0..n {
             let c = self.cur.card("F.3.b")?;
             let (ka, kb) = (count(&c, 0, "segment A")?, count(&c, 2, "segment B")?);
-            out.push(SegmentContactSpec {
+            let contact = SegmentContactSpec {
                 segment_a: self.body_name(&c, 0, ka)?,
                 ellipsoid_a: self.ellipsoid(&c, 1, ka)?,
                 segment_b: self.body_name(&c, 2, kb)?,
                 ellipsoid_b: self.ellipsoid(&c, 3, kb)?,
                 law: self.law(&c, 4)?,
                 friction: self.friction(&c, 8)?,
-            });
+            };
+            let label = format!("contact of {} with {}", contact.segment_a, contact.segment_b);
+            let (path, place) = (format!("segment_contacts[{}].", out.len()), Place::of(&c));
+            self.seat_origins.add(&path, &place, &label, o::F3B);
+            self.seat_origins.add(path, &place, label, o::CONTACT_LAW);
+            out.push(contact);
         }
         Ok(out)
     }
@@ -892,19 +1000,25 @@ impl<'a> Reader<'a> {
             self.own(&b, 2, plane, PlaneOwnerSpec::Ground)?;
             b.zero(5, "drag coefficient function", "a drag-coefficient function (not imported)")?;
             let nblock = count(&b, 6, "blocking")?;
+            let path = format!("wind.allocations[{}].", out.len());
             let mut blockers = Vec::with_capacity(nblock);
             if nblock > 0 {
                 let c = self.cur.values("F.7.c", 2 * nblock)?;
                 for j in 0..nblock {
                     let s = count(&c, 2 * j, "blocking segment")?;
+                    let blocker = format!("{path}blockers[{j}].");
+                    let label = format!("wind on segment {k} blocker {}", j + 1);
+                    self.seat_origins.add_shifted(blocker, &Place::of(&c), label, o::F7C, 2 * j);
                     blockers.push(WindBlockerSpec {
                         segment: self.body_name(&c, 2 * j, s)?,
                         ellipsoid: self.ellipsoid(&c, 2 * j + 1, s)?,
                     });
                 }
             }
+            let segment = self.body_name(&b, 0, k)?;
+            self.seat_origins.add(&path, &Place::of(&b), format!("wind on {segment}"), o::F7B);
             out.push(WindAllocationSpec {
-                segment: self.body_name(&b, 0, k)?,
+                segment,
                 ellipsoid: self.ellipsoid(&b, 1, k)?,
                 method: if signed < 0 { WindMethodSpec::Grid } else { WindMethodSpec::EntireArea },
                 plane,
@@ -918,6 +1032,7 @@ impl<'a> Reader<'a> {
 
     fn read_harness(&mut self) -> Result<HarnessSpec> {
         let a = self.cur.card("F.8.a")?;
+        self.seat_origins.add("harness.", &Place::of(&a), "harness", o::F8A);
         for i in 1..5 {
             a.zero(i, "belts in harness", "more than one harness")?;
         }
@@ -935,6 +1050,9 @@ impl<'a> Reader<'a> {
         let mut belts = Vec::with_capacity(nbelts);
         for (n, &np) in npts.iter().enumerate() {
             let c = self.cur.card("F.8.c")?;
+            let (path, label) = (format!("harness.belts[{n}]."), format!("belt {}", n + 1));
+            self.seat_origins.add(&path, &Place::of(&c), &label, o::F8C);
+            self.seat_origins.add_shifted(format!("{path}points"), &Place::of(&b), &label, o::F8B, n);
             let f: Vec<u32> =
                 (0..4).map(|i| id(&c, i, ["F1", "F2", "F3", "F4"][i])).collect::<Result<_>>()?;
             c.zero(1, "F2", "a rate-dependent belt")?;
@@ -943,7 +1061,14 @@ impl<'a> Reader<'a> {
             self.role(&c, 3, f[3], UnitSpec::Strain, UnitSpec::Dimensionless, "belt G function")?;
             let mut points = Vec::with_capacity(np);
             for p in 0..np {
-                points.push(self.read_belt_point(p == 0 || p + 1 == np)?);
+                let (point, place) = self.read_belt_point(p == 0 || p + 1 == np)?;
+                self.seat_origins.add(
+                    format!("{path}points[{p}]."),
+                    &place,
+                    format!("{label} point {}", p + 1),
+                    o::F8D1,
+                );
+                points.push(point);
             }
             belts.push(BeltSpec {
                 name: format!("belt {}", n + 1),
@@ -961,7 +1086,7 @@ impl<'a> Reader<'a> {
     /// Cards F.8.d.1/2: segment, ellipsoid (0: a bare point; the segment's own number: on its
     /// ellipsoid), preferred-direction and delta-R flags, F1-F4 (the point's own contact: must be 0),
     /// friction (0: locked; N: function N), location; then offset and preferred direction.
-    fn read_belt_point(&mut self, end: bool) -> Result<BeltPointSpec> {
+    fn read_belt_point(&mut self, end: bool) -> Result<(BeltPointSpec, Place)> {
         let c = self.cur.card("F.8.d.1")?;
         let d2 = self.cur.card("F.8.d.2")?;
         let k = count(&c, 0, "segment")?;
@@ -1001,13 +1126,14 @@ impl<'a> Reader<'a> {
                 format!("{e}: a belt point on another ellipsoid than segment {k}'s own"),
             ));
         };
-        Ok(BeltPointSpec {
+        let point = BeltPointSpec {
             segment: self.body_name(&c, 0, k)?,
             surface,
             friction,
             location_in: Some(location),
             location_m: None,
-        })
+        };
+        Ok((point, Place::of(&c)))
     }
 }
 
@@ -1081,7 +1207,7 @@ impl Reader<'_> {
     fn read_occupant(
         &mut self,
         replacement: Option<&Body>,
-        torque_functions: Vec<TorqueFunctionSpec>,
+        torque_functions: Vec<TorqueFunction>,
         seat: usize,
     ) -> Result<OccupantSpec> {
         let g1 = self.cur.card("G.1.a")?;
@@ -1162,6 +1288,11 @@ impl Reader<'_> {
         let mut orientations = Vec::with_capacity(occupant_segs.len());
         for &k in &occupant_segs {
             let c = &g3[k - 1];
+            let (path, label) = (
+                format!("posture.orientations[{}].", orientations.len()),
+                format!("segment {}", self.body.segments[k - 1].name),
+            );
+            self.occupant_origins.add(path, &Place::of(c), label, o::G3A);
             let ypr = if g3_reference(c, ground)? == 0 {
                 ypr_of(c, &abs[&k])?
             } else {
@@ -1172,6 +1303,7 @@ impl Reader<'_> {
                 yaw_pitch_roll_deg: ypr,
             });
         }
+        self.occupant_origins.add("posture.root_position_in", &Place::of(root), "the root segment", o::G2);
         let posture = PostureSpec {
             frame,
             root_position_in: Some(root.v3(0, "position")?),
@@ -1195,8 +1327,27 @@ impl Reader<'_> {
         let mut segments = Vec::new();
         let mut joints = Vec::new();
         let seat_in_body = if replacement.is_some() { usize::MAX } else { seat_seg };
+        let fixed;
+        let places = match replacement {
+            Some(b) => {
+                fixed = BodyPlaces::fixed(b);
+                &fixed
+            }
+            None => &self.places,
+        };
+        let origins = &mut self.occupant_origins;
+        origins.add("joints", &places.b1, "the body", o::B1_JOINTS);
         for (k, s) in body.segments.iter().enumerate() {
             if k + 1 != seat_in_body {
+                if segments.is_empty() {
+                    origins.add("segments", &places.segments[k], "the first segment", o::B2A_ROOT);
+                }
+                origins.add(
+                    format!("segments[{}].", segments.len()),
+                    &places.segments[k],
+                    format!("segment {}", s.name),
+                    o::B2A,
+                );
                 segments.push(s.spec());
             }
         }
@@ -1210,14 +1361,39 @@ impl Reader<'_> {
             if c.parent == 0 {
                 return Err(Error::input_at(&body.file, c.line, format!("card B.3 joint {} field 2 (Seg JNT): 0 starts a second body, which egress does not model", c.name)));
             }
+            let (path, label) = (format!("joints[{}].", joints.len()), format!("joint {}", c.name));
+            let [b3, b4, b5] = &places.joints[j];
+            origins.add(&path, b3, &label, o::B3A);
+            origins.add(format!("{path}resistance."), b5, &label, o::B5A);
+            origins.add(format!("{path}resistance.flexure."), b4, format!("{label} flexure"), o::B4A);
+            origins.add_shifted(
+                format!("{path}resistance.torsion."),
+                b4,
+                format!("{label} torsion"),
+                o::B4A,
+                5,
+            );
             joints.push(body.joint_spec(j)?);
         }
         let used: Vec<u32> = joints.iter().filter_map(|j| j.resistance.flexure.torque_function).collect();
-        let torque_functions: Vec<TorqueFunctionSpec> =
-            torque_functions.into_iter().filter(|f| used.contains(&f.id)).collect();
-        if let Some(missing) = used.iter().find(|u| !torque_functions.iter().any(|f| f.id == **u)) {
+        let torque_functions: Vec<TorqueFunction> =
+            torque_functions.into_iter().filter(|f| used.contains(&f.spec.id)).collect();
+        if let Some(missing) = used.iter().find(|u| !torque_functions.iter().any(|f| f.spec.id == **u)) {
             return Err(Error::input(&body.file, format!("a joint's flexure names joint-torque function {missing}, which the deck ({}) does not define (cards E.7)", self.file)));
         }
+        for (t, f) in torque_functions.iter().enumerate() {
+            let (path, label) =
+                (format!("torque_functions[{t}]."), format!("joint-torque function {}", f.spec.id));
+            let [a, b, c] = &f.cards;
+            origins.add(format!("{path}id"), a, &label, o::E7A);
+            origins.add(format!("{path}d"), b, &label, o::E7B);
+            origins.add(&path, c, &label, o::E7C);
+            for (r, row) in f.rows.iter().enumerate() {
+                origins.add(format!("{path}rows[{r}]."), row, format!("{label} row {}", r + 1), o::E7D);
+            }
+        }
+        let torque_functions: Vec<TorqueFunctionSpec> =
+            torque_functions.into_iter().map(|f| f.spec).collect();
         let source = match replacement {
             Some(b) => format!("{}: cards B.2-B.5; {}: cards E.7, G.2, G.3.a", b.file, self.file),
             None => format!("{}: cards B.2-B.5, E.7, G.2, G.3.a", self.file),
@@ -1265,10 +1441,10 @@ impl Reader<'_> {
     /// The seat spec from what was read.
     #[allow(clippy::too_many_arguments)]
     fn seat_spec(
-        &self,
+        &mut self,
         seat: usize,
         planes: Vec<(u32, String, [V3; 3])>,
-        extras: Vec<(u32, V3, V3, V3)>,
+        extras: Vec<(u32, V3, V3, V3, Place)>,
         functions: Vec<RawFunction>,
         plane_contacts: Vec<PlaneContactSpec>,
         segment_contacts: Vec<SegmentContactSpec>,
@@ -1288,8 +1464,13 @@ impl Reader<'_> {
             "Imported by `egress atb import` from {}; see validation/atb/cards.md for the rules.",
             self.file
         )];
+        self.seat_origins.add("pulse.", &v.c2a, format!("vehicle \"{}\"", v.title), o::C2A);
         let body = match self.body.segments.get(v.segment.wrapping_sub(1)) {
-            Some(s) => s.spec(),
+            Some(s) => {
+                let place = &self.places.segments[v.segment - 1];
+                self.seat_origins.add("body.", place, format!("seat segment {}", s.name), o::B2A);
+                s.spec()
+            }
             None => {
                 notes.push("The seat vehicle has no body segment (B.2): placeholder mass properties; its motion is prescribed, so they act on nothing.".into());
                 SegmentCards {
@@ -1323,7 +1504,7 @@ impl Reader<'_> {
             })
             .collect();
         let mut extra_ellipsoids = Vec::with_capacity(extras.len());
-        for (id, semi, centre, ypr) in extras {
+        for (id, semi, centre, ypr, place) in extras {
             let k = match self.extra_uses.get(&id) {
                 Some(&(k, _)) => k,
                 None if (1..=self.body.segments.len()).contains(&(id as usize)) => id as usize,
@@ -1343,6 +1524,8 @@ impl Reader<'_> {
                     ))
                 }
             };
+            let path = format!("extra_ellipsoids[{}].", extra_ellipsoids.len());
+            self.seat_origins.add(path, &place, format!("ellipsoid {id}"), o::D5);
             extra_ellipsoids.push(ExtraEllipsoidSpec {
                 id,
                 segment,

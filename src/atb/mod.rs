@@ -1,4 +1,5 @@
-//! ATB interoperability: reading ATB decks ([`deck`], [`gebod`], [`body`], [`import`], written out by [`files`]) and comparing
+//! ATB interoperability: reading ATB decks ([`deck`], [`gebod`], [`body`], [`import`], checked at
+//! their cards by [`origin`], written out by [`files`]) and comparing
 //! a run with an ATB reference run ([`compare`]).
 //!
 //! ATB (the Articulated Total Body model, Calspan lineage) prints time histories in its own terms;
@@ -11,3 +12,4 @@ pub mod deck;
 pub mod files;
 pub mod gebod;
 pub mod import;
+pub mod origin;

@@ -29,7 +29,7 @@ pub enum AtbCommand {
 /// Arguments of `egress atb import`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "Examples:\n  egress atb import validation/atb/decks/ejection.lin --out out/ejection\n  egress atb import validation/atb/decks/ejection.lin --body validation/atb/decks/gebod-50m.ain --out out/gebod\n  egress simulate --scenario out/ejection/scenario.ron --out out/ejection-run\n\nA card or field value egress does not model exits 2 naming the deck line, the card and the field\n(validation/atb/cards.md tables what is read)."
+    after_help = "Examples:\n  egress atb import validation/atb/decks/ejection.lin --out out/ejection\n  egress atb import validation/atb/decks/ejection.lin --body validation/atb/decks/gebod-50m.ain --out out/gebod\n  egress simulate --scenario out/ejection/scenario.ron --out out/ejection-run\n\nA card or field value egress does not model, or a value the occupant or seat validation refuses (the\nchecks `simulate` makes when it loads the files: a weight or principal moment <= 0, a negative joint\nstop, ...), exits 2 naming the deck line, the card and the field, and writes nothing\n(validation/atb/cards.md tables what is read)."
 )]
 pub struct ImportArgs {
     /// The deck (list-directed `.lin`).
