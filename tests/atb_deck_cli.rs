@@ -167,6 +167,18 @@ fn values_the_validation_refuses_exit_2_at_import_naming_line_card_and_field() {
         refused(&["simulate", "--atb", deck.to_str().unwrap(), "--out", out.to_str().unwrap()], &cases[0].3);
     assert!(!err.contains(".egress-") && !err.contains("occupant.ron"), "{err}");
     assert!(!out.exists());
+    // what the import builds from the files (here the friction coefficient of function 14, card E.2
+    // line 419): refused at import and by `simulate --atb`, naming the deck and the contact, not a
+    // file in the run's staging folder (before: import exit 0, simulate named `.../.X.egress-N.run/deck/seat.ron`)
+    assert!(lines[418].ends_with("Card E.2") && lines[417].contains("FRICTION FUNC."));
+    let deck = ejection_with(419, &changed(419, "0.5000000000E+00", "-0.5000000000E+00"), "mu_neg.lin");
+    let needles = ["mu_neg.lin", "plane_contacts LT", "friction coefficient -0.5"];
+    let out = tmp("mu_neg-out");
+    refused(&["atb", "import", deck.to_str().unwrap(), "--out", out.to_str().unwrap()], &needles);
+    let err =
+        refused(&["simulate", "--atb", deck.to_str().unwrap(), "--out", out.to_str().unwrap()], &needles);
+    assert!(!err.contains(".egress-") && !err.contains("seat.ron"), "{err}");
+    assert!(!out.exists());
 }
 
 /// Columns of a CSV by name.

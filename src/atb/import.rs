@@ -207,9 +207,14 @@ pub fn import(deck: &Deck, body: Option<&Body>) -> Result<Imported> {
     };
     let (occupant, seat) = r.read_rest(body)?;
     // what `simulate` checks when it loads the files, reported at the cards the values came from
-    r.occupant_origins.check(&r.file, "occupant", validate::occupant(&r.file, &occupant))?;
-    r.seat_origins.check(&r.file, "seat", validate::seat(&r.file, &seat))?;
-    Ok(Imported { title, occupant, seat, run })
+    let occ = r.occupant_origins.check(&r.file, "occupant", validate::occupant(&r.file, &occupant))?;
+    let st = r.seat_origins.check(&r.file, "seat", validate::seat(&r.file, &seat))?;
+    let imported = Imported { title, occupant, seat, run };
+    // and what it builds from them (force laws, friction, belts, motion): errors name the deck and
+    // the contact, belt or function (the built model keeps no card lines)
+    let deck = std::path::Path::new(&r.file);
+    crate::scenario::build::build_from(&imported.scenario(deck, deck), &r.file, occ, st)?;
+    Ok(imported)
 }
 
 /// Read the deck at `deck` and, when given, the GEBOD body file at `body`, and import them.

@@ -125,9 +125,9 @@ impl Origins {
 
     /// `checked` (the validation of the `what` imported from `deck`) with a refused field named by
     /// its deck line, card and field; a field with no known origin is named as the spec's.
-    pub fn check<T>(&self, deck: &str, what: &str, checked: Result<T>) -> Result<()> {
+    pub fn check<T>(&self, deck: &str, what: &str, checked: Result<T>) -> Result<T> {
         match checked {
-            Ok(_) => Ok(()),
+            Ok(v) => Ok(v),
             Err(Error::Invalid { field, msg, .. }) => Err(self.locate(deck, what, &field, &msg)),
             Err(e) => Err(e),
         }

@@ -197,8 +197,13 @@ fn pitched(
 /// Build the scenario; `src` names it in errors.
 pub fn build(spec: &ScenarioSpec, src: &str) -> Result<Scenario> {
     spec.validate(src)?;
-    let occ = load_occ(&spec.occupant)?;
-    let mut seat = load_st(&spec.seat)?;
+    build_from(spec, src, load_occ(&spec.occupant)?, load_st(&spec.seat)?)
+}
+
+/// [`build`] with the occupant and the seat already loaded (an ATB import checks its files with it
+/// before writing them); errors about the seat name `spec.seat`.
+pub fn build_from(spec: &ScenarioSpec, src: &str, occ: Occupant, mut seat: Seat) -> Result<Scenario> {
+    spec.validate(src)?;
     let mut notes = crate::body::seat_params::apply(
         &mut seat,
         spec.back_angle_deg,
