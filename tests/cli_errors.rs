@@ -315,3 +315,17 @@ fn absurd_scale_factors_exit_2() {
         expect_bad(&["simulate", "--set", &kv, "--out", o.to_str().unwrap()], &[key, "1e300", "(0, 1000]"]);
     }
 }
+
+/// A missing occupant or seat file is named as a missing file (before: "no built-in occupant"); a
+/// run shorter than two steps is an input error naming `duration_s` (before: exit 1, "joint loads need
+/// >= 2 samples").
+#[test]
+fn missing_files_and_too_short_runs_name_what_is_wrong() {
+    let o = dir().join("short");
+    let o = o.to_str().unwrap();
+    let missing = dir().join("nope.ron");
+    let m = missing.to_str().unwrap();
+    expect_bad(&["simulate", "--occupant", m, "--out", o], &[m, "occupant file not found"]);
+    expect_bad(&["simulate", "--seat", m, "--out", o], &[m, "seat file not found"]);
+    expect_bad(&["simulate", "--set", "duration_s=1e-6", "--out", o], &["duration_s", "1e-6 s", "two steps"]);
+}

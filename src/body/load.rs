@@ -59,6 +59,13 @@ pub fn load_seat(path: impl AsRef<Path>) -> Result<Seat> {
 }
 
 fn unknown(kind: &str, name: &str, known: &[&str]) -> Error {
+    // a name written as a path is a file that is not there, not a mistyped built-in
+    if name.contains(std::path::MAIN_SEPARATOR) || name.contains('/') || name.ends_with(".ron") {
+        return Error::input(
+            name,
+            format!("{kind} file not found (nor a built-in {kind}: {})", known.join(", ")),
+        );
+    }
     Error::input(format!("--{kind}"), format!("no built-in {kind} `{name}`; built-in: {}", known.join(", ")))
 }
 

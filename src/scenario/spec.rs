@@ -312,6 +312,20 @@ impl ScenarioSpec {
                 return Err(Error::invalid(src, f, format!("{a} deg must lie in (-60, 60)")));
             }
         }
+        if self.duration_s < 2.0 * self.dt_s {
+            return Err(Error::invalid(
+                src,
+                "duration_s",
+                format!(
+                    "{} s is shorter than two steps of {} s (a run needs at least three samples)",
+                    crate::units::readable(self.duration_s),
+                    self.dt_s
+                ),
+            ));
+        }
+        if self.wind_every_steps == 0 {
+            return Err(Error::invalid(src, "wind_every_steps", "must be >= 1"));
+        }
         use crate::limits::{check, MAX_SETTLE_STEPS, MAX_STEPS};
         check(self.duration_s, self.dt_s, MAX_STEPS, "steps")
             .map_err(|m| Error::invalid(src, "duration_s", m))?;
