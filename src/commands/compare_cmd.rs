@@ -2,7 +2,7 @@
 //! multibody scenario, fits linear and bilinear lumped models over the fit window, simulates them and
 //! the paper's Table 2 human rows, and writes the overlay, the residuals and the error table.
 
-use super::simulate_cmd::{FitWindowArg, RunArgs};
+use super::scenario_args::{FitWindowArg, RunArgs};
 use crate::output::{write_atomic, write_json, RunDir};
 use crate::plot::{draw, Chart, Line};
 use crate::scenario::compare::{compare, Comparison};

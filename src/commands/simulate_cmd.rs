@@ -4,18 +4,15 @@
 use std::path::PathBuf;
 
 use super::fit_cmd::{print_table, ModelArg};
-use super::scenario_args::ScenarioArgs;
-use crate::atb::import::import_deck;
+use super::scenario_args::{FitWindowArg, RunArgs};
 use crate::fit::{fit, FitOptions, FitSeries, ModelKind};
-use crate::output::{user_path, write_atomic, write_json, RunDir};
+use crate::output::{write_atomic, write_json, RunDir};
 use crate::plot::{draw, Chart, Line};
-use crate::ron_io::parse_ron;
 use crate::scenario::atb_channels::atb_channels;
 use crate::scenario::channels::{channels, csv};
 use crate::scenario::compare::FitWindow;
-use crate::scenario::provenance::Provenance;
 use crate::scenario::simulate::peak;
-use crate::scenario::{simulate, ScenarioSpec, Simulation, DEFAULT_OCCUPANT, DEFAULT_SEAT};
+use crate::scenario::{simulate, Simulation};
 use crate::testdata::cg_csv;
 use crate::units::{G, INCH};
 use crate::{Error, Result};
@@ -27,42 +24,6 @@ fn after_help() -> String {
         "Examples:\n  egress simulate\n  egress simulate --occupant atb-95m --seat tower --tower 15.5,45.5,0.170,0.169 --fit bilinear\n  egress simulate --set belt_slack_in=1.0 --set cushion_scale=0.5 --out out/whatif\n  egress simulate --scenario my_run.ron\n  egress simulate --atb validation/atb/decks/ejection.lin --out out/ejection\n  egress simulate --set pitch.H_deg=10 --allow-unsettled\n\n",
         crate::scenario::keys::help_text()
     )
-}
-
-/// Arguments of `egress simulate`.
-/// What to run: a scenario file, an ATB deck, or the flags alone (`simulate`, `compare`; `sweep`
-/// takes the scenario file and the flags).
-#[derive(clap::Args, Debug, Clone)]
-pub struct RunArgs {
-    /// Scenario file (RON); flags below override it.
-    #[arg(long, conflicts_with = "atb")]
-    pub scenario: Option<PathBuf>,
-    /// Run an ATB deck (`.lin`) as ATB does: imported (its RON files go to `--out`/deck), from its
-    /// cards G (no settle unless `--set settle_s=...`), to its card A.4 end time. Flags below override it.
-    #[arg(long, conflicts_with_all = ["occupant", "seat", "pulse", "tower"])]
-    pub atb: Option<PathBuf>,
-    /// With `--atb`: a GEBOD body file (`.ain`) in place of the deck's occupant segments and joints.
-    #[arg(long, requires = "atb")]
-    pub body: Option<PathBuf>,
-    /// Occupant, seat, pulse and run options.
-    #[command(flatten)]
-    pub base: ScenarioArgs,
-}
-
-/// `--fit-window` (`simulate --fit`, `compare`).
-#[derive(clap::Args, Debug, Clone, Default)]
-pub struct FitWindowArg {
-    /// Fit window: `END` or `0,END` \[s\] from the pulse start, or `all`; default: the pulse start to
-    /// the thrust end + 20 ms.
-    #[arg(long, value_name = "END|0,END|all")]
-    pub fit_window: Option<String>,
-}
-
-impl FitWindowArg {
-    /// The window given (`None`: the default, which depends on the scenario's pulse).
-    pub fn parsed(&self) -> Result<Option<FitWindow>> {
-        self.fit_window.as_deref().map(FitWindow::parse).transpose()
-    }
 }
 
 /// Arguments of `egress simulate`.
@@ -84,41 +45,6 @@ pub struct SimulateArgs {
     /// Print the summary as JSON on stdout.
     #[arg(long)]
     pub json: bool,
-}
-
-impl RunArgs {
-    /// The provenance of a run of `spec` made from these arguments: its input files (scenario, deck,
-    /// body) with their hashes and every `--set`.
-    pub fn provenance(&self, spec: &ScenarioSpec) -> Result<Provenance> {
-        let mut files: Vec<(&str, &std::path::Path)> = Vec::new();
-        for (role, p) in [("scenario", &self.scenario), ("atb_deck", &self.atb), ("atb_body", &self.body)] {
-            if let Some(p) = p {
-                files.push((role, p));
-            }
-        }
-        Provenance::of(spec, &files, &self.base.overrides.set)
-    }
-
-    /// The scenario these arguments describe, and where it came from; with `--atb`, the deck's
-    /// imported files are written into `out_dir`/deck (a run's staging folder, see [`RunDir`]).
-    pub fn spec_into(&self, out_dir: &std::path::Path) -> Result<(ScenarioSpec, String)> {
-        let (mut spec, src) = match (&self.scenario, &self.atb) {
-            (Some(p), _) => {
-                let text = crate::input::read_text(p)?;
-                (parse_ron::<ScenarioSpec>(&p.display().to_string(), &text)?, p.display().to_string())
-            }
-            (None, Some(deck)) => {
-                let imported = import_deck(deck, self.body.as_deref())?;
-                let written = imported.write(&out_dir.join("deck"), &deck.display().to_string())?;
-                (imported.scenario(&written.occupant, &written.seat), user_path(&written.scenario))
-            }
-            (None, None) => {
-                (ScenarioSpec::default_for(DEFAULT_OCCUPANT, DEFAULT_SEAT), "command line".to_string())
-            }
-        };
-        self.base.apply(&mut spec)?;
-        Ok((spec, src))
-    }
 }
 
 /// Write the run's files into `dir`: `history.csv` (every channel raw and SAE J211-filtered),

@@ -4,8 +4,7 @@
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
-use super::scenario_args::ScenarioArgs;
-use super::simulate_cmd::RunArgs;
+use super::scenario_args::{RunArgs, ScenarioArgs};
 use crate::scenario::provenance::Provenance;
 use crate::sweep::design::{parse_vary, read_plan, Design, Shard};
 use crate::sweep::runner::{run_sweep, Sweep};
