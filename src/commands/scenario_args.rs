@@ -65,6 +65,11 @@ impl OverrideArgs {
     /// key, or two settings of one quantity, are refused ([`keys::check_distinct`]).
     pub fn apply(&self, spec: &mut ScenarioSpec) -> Result<()> {
         keys::check_distinct(&self.given())?;
+        self.apply_checked(spec)
+    }
+
+    /// [`Self::apply`] once the caller has checked [`Self::given`] (with its own settings).
+    fn apply_checked(&self, spec: &mut ScenarioSpec) -> Result<()> {
         if self.allow_unsettled {
             spec.allow_unsettled = true;
         }
@@ -158,7 +163,7 @@ impl ScenarioArgs {
         if let Some(m) = &self.method {
             spec.method = if m == "multibody" { Method::Multibody } else { Method::Impulse };
         }
-        self.overrides.apply(spec)
+        self.overrides.apply_checked(spec)
     }
 }
 

@@ -6,9 +6,8 @@ use std::path::PathBuf;
 
 use super::scenario_args::{OccupantArg, OverrideArgs};
 use crate::body::seat_report::seat_report;
-use crate::body::EjectionConfig;
 use crate::output::write_atomic;
-use crate::scenario::build::{build, load_occ, load_st};
+use crate::scenario::build::build;
 use crate::scenario::seat_plot::{draw_seat, picture};
 use crate::scenario::{settle, ScenarioSpec};
 use crate::{Error, Result};
@@ -76,13 +75,10 @@ pub fn run(a: &SeatArgs) -> Result<()> {
 }
 
 fn check(a: &CheckArgs) -> Result<()> {
-    let seat = load_st(&a.seat)?;
-    let occ = load_occ(a.occupant.name())?;
-    let config = EjectionConfig::new(occ, seat)?;
     // what `simulate` builds from it (force laws, friction, belts, motion), so that a seat this
     // check passes is one a run accepts; no settle
-    build(&ScenarioSpec::default_for(a.occupant.name(), &a.seat), &a.seat)?;
-    let rep = seat_report(&config.seat, &a.seat);
+    let sc = build(&ScenarioSpec::default_for(a.occupant.name(), &a.seat), &a.seat)?;
+    let rep = seat_report(&sc.config.seat, &a.seat);
     let md = rep.markdown();
     if let Some(p) = &a.out {
         write_atomic(p, md.as_bytes())?;

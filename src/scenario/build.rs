@@ -102,10 +102,11 @@ fn force_function(f: &Function, y_scale: f64) -> Result<ForceFunction> {
         Form::Constant(c) => ForceFunction::constant(*c)?,
         Form::Polynomial { coefficients, x_min, x_max } => {
             if coefficients.len() > 6 {
+                // the caller names the seat and the function
                 return Err(Error::invalid(
-                    "seat",
-                    format!("functions[{}]", f.id),
-                    "polynomials of degree > 5 are not supported",
+                    "force function",
+                    "coefficients",
+                    format!("degree {} polynomial: degree > 5 is not supported", coefficients.len() - 1),
                 ));
             }
             let mut c = [0.0; 6];
@@ -196,14 +197,20 @@ fn pitched(
 
 /// Build the scenario; `src` names it in errors.
 pub fn build(spec: &ScenarioSpec, src: &str) -> Result<Scenario> {
+    // the spec's own values first, before its files are read
     spec.validate(src)?;
-    build_from(spec, src, load_occ(&spec.occupant)?, load_st(&spec.seat)?)
+    build_checked(spec, src, load_occ(&spec.occupant)?, load_st(&spec.seat)?)
 }
 
 /// [`build`] with the occupant and the seat already loaded (an ATB import checks its files with it
 /// before writing them); errors about the seat name `spec.seat`.
-pub fn build_from(spec: &ScenarioSpec, src: &str, occ: Occupant, mut seat: Seat) -> Result<Scenario> {
+pub fn build_from(spec: &ScenarioSpec, src: &str, occ: Occupant, seat: Seat) -> Result<Scenario> {
     spec.validate(src)?;
+    build_checked(spec, src, occ, seat)
+}
+
+/// [`build_from`] with `spec` already validated.
+fn build_checked(spec: &ScenarioSpec, src: &str, occ: Occupant, mut seat: Seat) -> Result<Scenario> {
     let mut notes = crate::body::seat_params::apply(
         &mut seat,
         spec.back_angle_deg,

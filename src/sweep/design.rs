@@ -118,6 +118,14 @@ pub fn latin_hypercube(seed: u64, n: usize, d: usize) -> Vec<Vec<f64>> {
     pts
 }
 
+/// The refusal of a design of `what` runs.
+fn too_many(what: &str) -> Error {
+    Error::input(
+        "plan",
+        format!("the design has {what} runs (factor values times hypercube samples); at most {MAX_RUNS}"),
+    )
+}
+
 impl Design {
     /// The design of `factors` (full factorial, first slowest) crossed with `cube` (fastest).
     /// Errors name the key: a key given twice, a factor with no values, an empty or reversed range.
@@ -125,16 +133,13 @@ impl Design {
         let mut keys: Vec<String> = factors.iter().map(|f| f.key.clone()).collect();
         let mut points: Vec<Vec<String>> = Vec::new();
         // the design's size, refused before anything is allocated
-        let cells = factors.iter().try_fold(1usize, |n, f| n.checked_mul(f.values.len().max(1)));
-        let size = cells.and_then(|n| n.checked_mul(cube.map_or(1, |c| c.samples.max(1))));
-        if size.is_none_or(|n| n > MAX_RUNS) {
-            let what = size.map_or("more than 2^64".to_string(), |n| n.to_string());
-            return Err(Error::input(
-                "plan",
-                format!(
-                    "the design has {what} runs (factor values times hypercube samples); at most {MAX_RUNS}"
-                ),
-            ));
+        let cells = factors.iter().try_fold(1usize, |n, f| n.checked_mul(f.values.len()));
+        let size = cells.and_then(|n| n.checked_mul(cube.map_or(1, |c| c.samples)));
+        let (Some(cells), Some(n)) = (cells, size) else {
+            return Err(too_many("more than 2^64"));
+        };
+        if n > MAX_RUNS {
+            return Err(too_many(&n.to_string()));
         }
         if let Some(c) = cube {
             if c.samples == 0 {
@@ -170,7 +175,6 @@ impl Design {
         if points.is_empty() {
             points.push(Vec::new());
         }
-        let cells: usize = factors.iter().map(|f| f.values.len()).product();
         let mut runs = Vec::with_capacity(cells * points.len());
         for c in 0..cells {
             // mixed-radix digits of c, the last factor fastest
