@@ -2,8 +2,10 @@
 //! (target < 200 ms), one core. Results are recorded in `validation/benchmarks.md`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use egress::fit::{fit, FitOptions, FitSeries, ModelKind};
-use egress::lumped::{simulate, DampingMode, LumpedModel, Spring};
+use egress::fit::problem::{FitSeries, ModelKind};
+use egress::fit::{fit, FitOptions};
+use egress::lumped::params::{DampingMode, LumpedModel, Spring};
+use egress::lumped::solver::simulate;
 use egress::paper::pulse::TowerStats;
 use egress::units::{INCH, LBF_PER_IN, LB_MASS};
 use rand::SeedableRng;

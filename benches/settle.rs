@@ -4,7 +4,9 @@
 //! 20 1/s damping, 1 s first chunk), beside it for comparison. Results: `bench/sweep/results.md`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use egress::scenario::{build, settle_with, Relaxation, ScenarioSpec};
+use egress::scenario::build::build;
+use egress::scenario::settle::{settle_with, Relaxation};
+use egress::spec::scenario::ScenarioSpec;
 
 fn benches(c: &mut Criterion) {
     let spec = ScenarioSpec::default_for("gebod-50m", "aces2");

@@ -6,9 +6,11 @@
 //! settle) beside ATB V.3's time. Results: `validation/benchmarks.md`, `validation/atb/README.md`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use egress::multibody::run;
-use egress::multibody::world::World;
-use egress::scenario::{build, settle, ScenarioSpec};
+use egress::engine::engine::run;
+use egress::engine::world::World;
+use egress::scenario::build::build;
+use egress::scenario::settle::settle;
+use egress::spec::scenario::ScenarioSpec;
 
 fn benches(c: &mut Criterion) {
     let spec = ScenarioSpec::default_for("gebod-50m", "aces2");
@@ -48,7 +50,7 @@ fn benches(c: &mut Criterion) {
         })
     });
     let mut sm = s;
-    sm.method = egress::multibody::JointMethod::Multibody;
+    sm.method = egress::engine::world::JointMethod::Multibody;
     sm.duration_s = 0.05;
     g.bench_function("aces2_gebod50m_0.05s_dt1e-4_multibody", |b| {
         b.iter(|| run(&settled.assembly, &sm).unwrap())

@@ -8,8 +8,10 @@
 
 use egress::forces::contact::ForceLaw;
 use egress::forces::joint::JointKind;
-use egress::multibody::assembly::{BeltPointDesc, JointType};
-use egress::scenario::{build, settle, ScenarioSpec};
+use egress::model::assembly::{BeltPointDesc, JointType};
+use egress::scenario::build::build;
+use egress::scenario::settle::settle;
+use egress::spec::scenario::ScenarioSpec;
 use nalgebra::{UnitQuaternion, Vector3};
 use serde_json::{json, Value};
 

@@ -11,14 +11,14 @@ use std::path::PathBuf;
 
 use rayon::prelude::*;
 
+use egress::io::write::write_atomic;
 use egress::lumped::params::Spring;
-use egress::output::write_atomic;
 use egress::paper::data::{table1, table2};
 use egress::plot::{draw, Chart, Line};
 use egress::population::regression::{samples, Regression, Sample};
 use egress::population::{parse_name, Sex};
-use egress::scenario::validation::{fitted, FittedRun};
-use egress::scenario::{PulseChoice, ScenarioSpec};
+use egress::spec::scenario::{PulseChoice, ScenarioSpec};
+use egress::studies::validation::{fitted, FittedRun};
 use egress::units::{INCH, LBF_PER_IN};
 
 /// The population: name (as `simulate --occupant` takes it) and description.

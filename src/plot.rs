@@ -164,11 +164,11 @@ fn draw_all<DB: DrawingBackend>(
 }
 
 /// Draw `charts` stacked vertically into `path` (`.png` or `.svg`), each panel `width x panel_height` px.
-/// The picture is drawn in memory and written with [`crate::output::write_atomic`], so a failed write
+/// The picture is drawn in memory and written with [`crate::io::write::write_atomic`], so a failed write
 /// leaves no partial plot.
 pub fn draw(path: &Path, charts: &[Chart], width: u32, panel_height: u32) -> Result<()> {
     register_font();
-    let err = |msg: String| Error::Plot { path: crate::output::user_path(path), msg };
+    let err = |msg: String| Error::Plot { path: crate::io::write::user_path(path), msg };
     let size = (width, panel_height * charts.len().max(1) as u32);
     let bytes = match path.extension().and_then(|e| e.to_str()) {
         Some("svg") => {
@@ -181,9 +181,11 @@ pub fn draw(path: &Path, charts: &[Chart], width: u32, panel_height: u32) -> Res
             draw_all(BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area(), charts).map_err(err)?;
             encode_png(&rgb, size).map_err(|e| err(format!("PNG encoding: {e}")))?
         }
-        _ => return Err(Error::input(crate::output::user_path(path), "plot file must end in .png or .svg")),
+        _ => {
+            return Err(Error::input(crate::io::write::user_path(path), "plot file must end in .png or .svg"))
+        }
     };
-    crate::output::write_atomic(path, &bytes)
+    crate::io::write::write_atomic(path, &bytes)
 }
 
 /// An 8-bit RGB buffer as PNG bytes.

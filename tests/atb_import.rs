@@ -10,8 +10,8 @@ use std::path::Path;
 use egress::atb::deck::Deck;
 use egress::atb::gebod;
 use egress::atb::import::{import, Imported};
-use egress::body::spec::{OccupantSpec, PostureFrameSpec, SeatSpec};
-use egress::ron_io::parse_ron;
+use egress::io::ron::parse_ron;
+use egress::spec::body::{OccupantSpec, PostureFrameSpec, SeatSpec};
 
 const DECKS: &str = "validation/atb/decks";
 
@@ -137,7 +137,7 @@ fn written_files_read_back_equal() {
     let seat: SeatSpec = hand(w.seat.to_str().unwrap());
     assert_eq!(occ, imported.occupant);
     assert_eq!(seat, imported.seat);
-    let sc: egress::scenario::ScenarioSpec = hand(w.scenario.to_str().unwrap());
+    let sc: egress::spec::scenario::ScenarioSpec = hand(w.scenario.to_str().unwrap());
     assert_eq!(sc.duration_s, imported.run.end_time_s());
     assert_eq!(sc.settle_s, 0.0);
     assert_eq!(sc.occupant, w.occupant.display().to_string());

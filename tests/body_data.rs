@@ -1,11 +1,12 @@
 //! Occupant and seat data: the built-in RON files against independent numbers, and bad input rejected cleanly.
 
-use egress::body::model::{BeltPointFriction, ContactLaw, JointKind, PlaneOwner, Quantity};
-use egress::body::pulse::Pulse;
-use egress::body::{
-    builtin_occupant, builtin_seat, load_occupant, load_occupant_str, load_seat_str, EjectionConfig,
-    BUILTIN_OCCUPANTS, BUILTIN_SEATS,
+use egress::model::body::EjectionConfig;
+use egress::model::body::{BeltPointFriction, ContactLaw, JointKind, PlaneOwner, Quantity};
+use egress::model::load::{
+    builtin_occupant, builtin_seat, load_occupant, load_occupant_str, load_seat_str, BUILTIN_OCCUPANTS,
+    BUILTIN_SEATS,
 };
+use egress::model::pulse::Pulse;
 use egress::units::{DEG, FOOT, G, INCH, LBF, LBF_IN, LB_MASS};
 use egress::Error;
 
@@ -255,7 +256,7 @@ fn tower_pulse_matches_table1_test_4467() {
     assert_eq!(p.accel_mps2(0.2), 0.0);
 }
 
-fn tower_with_pulse(peak_g: f64, thrust_end_s: f64) -> Result<egress::body::Seat, Error> {
+fn tower_with_pulse(peak_g: f64, thrust_end_s: f64) -> Result<egress::model::body::Seat, Error> {
     let text = include_str!("../seats/tower.ron")
         .replace("peak_g: 15.8,", &format!("peak_g: {peak_g:?},"))
         .replace("thrust_end_s: 0.184,", &format!("thrust_end_s: {thrust_end_s:?},"));

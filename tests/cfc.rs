@@ -1,7 +1,7 @@
 //! SAE J211 CFC filter: against the independent crashmetrics 0.6.0 fixture
 //! (`validation/cfc/README.md`), DC gain, J211 corridor at the corner frequencies, and bad input.
 
-use egress::cfc::{cfc_filter, Cfc};
+use egress::signal::cfc::{cfc_filter, Cfc};
 use std::f64::consts::PI;
 
 const CLASSES: [Cfc; 4] = [Cfc::Cfc60, Cfc::Cfc180, Cfc::Cfc600, Cfc::Cfc1000];

@@ -1,8 +1,10 @@
 //! Issue 12 item 5, acceptance 5: `egress compare` fits only inside its window, and gives the
 //! overlay and the table on the tower pulse and on ACES II.
 
-use egress::scenario::compare::{compare, compare_curves, FitWindow};
-use egress::scenario::{simulate, PulseChoice, ScenarioSpec, Simulation};
+use egress::outputs::simulate::simulate;
+use egress::outputs::simulate::Simulation;
+use egress::spec::scenario::{PulseChoice, ScenarioSpec};
+use egress::studies::compare::{compare, compare_curves, FitWindow};
 
 /// GEBOD 50th in the tower seat on a Table 1-style tower pulse (the `simulate --help` example).
 fn tower_run() -> Simulation {
@@ -55,7 +57,7 @@ fn the_fit_sees_only_the_window_and_leaves_the_separation_out() {
     assert_eq!(c.bilinear.params, c2.bilinear.params);
     // the whole run, separation included, fits something else, and worse inside the window
     let all = compare(&s, Some(FitWindow::parse("all").unwrap())).unwrap();
-    let k = |c: &egress::scenario::compare::Comparison| c.linear.params["k_N_per_m"];
+    let k = |c: &egress::studies::compare::Comparison| c.linear.params["k_N_per_m"];
     eprintln!(
         "linear k: window {:.0} lb/in, whole run {:.0} lb/in; bilinear k1: window {:.0}, whole run {:.0} lb/in",
         k(&c) / egress::units::LBF_PER_IN,
@@ -64,7 +66,7 @@ fn the_fit_sees_only_the_window_and_leaves_the_separation_out() {
         all.bilinear.params["k1_N_per_m"] / egress::units::LBF_PER_IN
     );
     assert!((k(&c) / k(&all) - 1.0).abs() > 0.2, "{} vs {}", k(&c), k(&all));
-    let in_window = |cmp: &egress::scenario::compare::Comparison, model: &str| {
+    let in_window = |cmp: &egress::studies::compare::Comparison, model: &str| {
         let w = c.window.range(&cmp.time_s);
         let i = cmp.errors.iter().position(|e| e.model == model).unwrap();
         let r: f64 = cmp.curves_m[i][w.clone()]

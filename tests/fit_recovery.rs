@@ -3,8 +3,10 @@
 //! fits, single test and campaign. Noise: white Gaussian displacement noise (digitizing error), the case
 //! the Jacobian intervals are built for.
 
-use egress::fit::{fit, FitOptions, FitSeries, ModelKind};
-use egress::lumped::{simulate, DampingMode, LumpedModel, Spring};
+use egress::fit::problem::{FitSeries, ModelKind};
+use egress::fit::{fit, FitOptions};
+use egress::lumped::params::{DampingMode, LumpedModel, Spring};
+use egress::lumped::solver::simulate;
 use egress::paper::pulse::TowerStats;
 use egress::units::{INCH, LBF_PER_IN, LB_MASS};
 use rand::SeedableRng;

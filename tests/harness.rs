@@ -2,11 +2,11 @@
 //! stick and slip over one frictional point, locked points, the frictionless belt, the friction
 //! conditions of a long belt, bad input, lift-off and return of a point on an ellipsoid.
 
-use egress::body::model::BeltPointFriction;
-use egress::body::{builtin_seat, load_seat_str};
 use egress::forces::belt::{Belt, BeltSurface, PointFriction};
 use egress::forces::contact::{ContactState, ForceLaw};
 use egress::forces::function::ForceFunction;
+use egress::model::body::BeltPointFriction;
+use egress::model::load::{builtin_seat, load_seat_str};
 use egress::Error;
 use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;
@@ -490,7 +490,7 @@ fn aces2_points_follow_the_deck_friction_fields() {
 
 #[test]
 fn points_on_an_ellipsoid_are_moved_radially_onto_its_surface() {
-    use egress::body::model::{BeltPoint, Ellipsoid};
+    use egress::model::body::{BeltPoint, Ellipsoid};
     use nalgebra::Rotation3;
     // A rotated, offset ellipsoid: the projected point is on the surface, on the ray from the centre.
     let e = Ellipsoid {
@@ -516,7 +516,7 @@ fn points_on_an_ellipsoid_are_moved_radially_onto_its_surface() {
     // ejection.lin line 578, the lap-belt centre on LT's ellipsoid (atb-95m: semi-axes 5.168, 7.436,
     // 3.778 in, centre z -0.07 in): (4.52, 0, -2.54) / sqrt((4.52/5.168)^2 + (2.54/3.778)^2) + centre.
     let s = builtin_seat("aces2").unwrap();
-    let o = egress::body::builtin_occupant("atb-95m").unwrap();
+    let o = egress::model::load::builtin_occupant("atb-95m").unwrap();
     let lt = &o.segments[o.segment_index("LT").unwrap()].ellipsoid;
     let q = s.harness.as_ref().unwrap().belts[0].points[4].in_segment_m(lt).unwrap() / egress::units::INCH;
     let r = ((4.52f64 / 5.168).powi(2) + (2.54f64 / 3.778).powi(2)).sqrt();

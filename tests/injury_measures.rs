@@ -3,12 +3,13 @@
 //! along z it is the DRI, and a step along each axis overshoots by the damped oscillator's closed form;
 //! the lumbar check of 14 CFR 25.562(c)(7).
 
+use egress::lumped::dri;
+use egress::lumped::dri::Dri;
 use egress::lumped::dri::{multi_axis_dri, BRINKLEY};
-use egress::lumped::{dri, Dri};
-use egress::scenario::injury::{
+use egress::outputs::injury::{
     hic, nij, Injury, HIC15_WINDOW_S, LUMBAR_COMPRESSION_LIMIT_N, NIJ_HYBRID3_50M,
 };
-use egress::scenario::loadcell::LoadCell;
+use egress::outputs::loadcell::LoadCell;
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 

@@ -5,9 +5,9 @@
 
 use std::f64::consts::PI;
 
-use egress::body::{builtin_occupant, load_occupant_str};
 use egress::forces::joint::{AngularSpring, JointDamping, JointKind, JointMotion, JointResistance};
 use egress::forces::joint_function::{FlexureFunction, FlexurePolynomials, FlexureTable};
+use egress::model::load::{builtin_occupant, load_occupant_str};
 use egress::units::{DEG, LBF_IN};
 use egress::Error;
 use nalgebra::{Quaternion, Unit, UnitQuaternion, Vector3};

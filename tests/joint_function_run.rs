@@ -3,7 +3,8 @@
 //! Run: `cargo test --release --test joint_function_run -- --ignored --nocapture`.
 
 use egress::forces::joint::{JointKind, JointMotion};
-use egress::scenario::{simulate, ScenarioSpec};
+use egress::outputs::simulate::simulate;
+use egress::spec::scenario::ScenarioSpec;
 
 /// ATB V.3 on ejection.lin, `|T|` peaks of RS and LS [N m] and their times [s], with the deck's wind
 /// and without it (the peak tables of ATB's reference runs, `validation/atb/reference/README.md`).

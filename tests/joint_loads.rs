@@ -5,14 +5,18 @@
 //! accelerometer reads the specific force `a - g`, `g + a` toward its head. With the upper body's C.G.
 //! forward of the joint, statics gives the flexion moment `m_up g` x the lever arm.
 
+use egress::engine::engine::{run, Settings};
+use egress::engine::world::JointMethod;
 use egress::forces::contact::{ForceLaw, Friction};
 use egress::forces::ellipsoid::Plane;
 use egress::forces::joint::{AngularSpring, JointDamping, JointKind, JointResistance};
-use egress::multibody::{
-    run, Assembly, AssemblyDesc, BodyDesc, ContactEllipsoid, EdgeRule, GroundFrame, JointDesc, JointMethod,
-    JointType, PlaneContactDesc, PlaneFrame, SeatDesc, SeatMotion, SeatPlane, Settings,
+use egress::model::assembly::{
+    Assembly, AssemblyDesc, BodyDesc, ContactEllipsoid, EdgeRule, JointDesc, JointType, PlaneContactDesc,
+    SeatDesc, SeatPlane,
 };
-use egress::scenario::loads::{accelerometer, body_accel, joint_load};
+use egress::model::ground::{GroundFrame, PlaneFrame};
+use egress::model::seat_motion::SeatMotion;
+use egress::outputs::loads::{accelerometer, body_accel, joint_load};
 use nalgebra::{UnitQuaternion, Vector3};
 
 const G: f64 = 9.80665;

@@ -2,7 +2,8 @@
 //! The oracles below are textbook formulas written out independently of the solver (which uses a
 //! matrix exponential with affine forcing).
 
-use egress::lumped::{simulate, DampingMode, LumpedModel, Spring};
+use egress::lumped::params::{DampingMode, LumpedModel, Spring};
+use egress::lumped::solver::simulate;
 use egress::units::G;
 
 /// Free + constant-forcing response of x'' + 2 z w x' + w^2 x = f from (x0, v0), closed form per

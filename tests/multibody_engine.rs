@@ -5,16 +5,21 @@
 //! Run the timing measurement with
 //! `cargo test --release --test multibody_engine -- --ignored --nocapture per_step`.
 
+use egress::engine::engine::{run, Settings};
+use egress::engine::record::Record;
+use egress::engine::world::JointMethod;
 use egress::forces::belt::Belt;
 use egress::forces::contact::{ForceLaw, Friction};
 use egress::forces::ellipsoid::Plane;
 use egress::forces::joint::{AngularSpring, JointDamping, JointKind, JointResistance};
-use egress::lumped::{simulate, DampingMode, LumpedModel, Spring};
-use egress::multibody::{
-    run, seat::LinearFrame, Assembly, AssemblyDesc, BeltDesc, BeltPointDesc, BodyDesc, ContactEllipsoid,
-    EdgeRule, EllipsoidContactDesc, GroundFrame, JointDesc, JointMethod, JointType, PlaneContactDesc,
-    PlaneFrame, Record, SeatAnchor, SeatDesc, SeatMotion, SeatPlane, Settings,
+use egress::lumped::params::{DampingMode, LumpedModel, Spring};
+use egress::lumped::solver::simulate;
+use egress::model::assembly::{
+    Assembly, AssemblyDesc, BeltDesc, BeltPointDesc, BodyDesc, ContactEllipsoid, EdgeRule,
+    EllipsoidContactDesc, JointDesc, JointType, PlaneContactDesc, SeatAnchor, SeatDesc, SeatPlane,
 };
+use egress::model::ground::{GroundFrame, PlaneFrame};
+use egress::model::seat_motion::{LinearFrame, SeatMotion};
 use egress::Error;
 use nalgebra::{Unit, UnitQuaternion, Vector3};
 use rayon::prelude::*;
@@ -881,8 +886,8 @@ fn points_welded_to_the_turning_aces2_seat_keep_their_seat_frame_cg() {
     // The ACES II deck's seat motion (inertial thrust, body-axes angular accelerations): 16 points
     // welded to the seat, moved by the seat pose at t, keep their mass-weighted seat-frame C.G.;
     // the seat's velocity and angular velocity agree with central differences of its pose.
-    use egress::body::pulse::Pulse;
-    let seat = egress::body::builtin_seat("aces2").unwrap();
+    use egress::model::pulse::Pulse;
+    let seat = egress::model::load::builtin_seat("aces2").unwrap();
     let Pulse::Table(tp) = &seat.pulse else { panic!("aces2 has a table pulse") };
     let m = SeatMotion::in_frame(
         tp.t_s.clone(),
@@ -922,8 +927,8 @@ fn points_welded_to_the_turning_aces2_seat_keep_their_seat_frame_cg() {
 fn aces2_seat_trajectory_matches_atbs_run_of_the_deck() {
     // ATB V.3's run of ejection.lin (reference dump of segment 16, the seat, read and checked in
     // validation/atb/): seat C.G. in the ground frame [m] and attitude (yaw, pitch, roll) [deg].
-    use egress::body::pulse::Pulse;
-    let seat = egress::body::builtin_seat("aces2").unwrap();
+    use egress::model::pulse::Pulse;
+    let seat = egress::model::load::builtin_seat("aces2").unwrap();
     let Pulse::Table(tp) = &seat.pulse else { panic!("aces2 has a table pulse") };
     let r0 = UnitQuaternion::from_rotation_matrix(&seat.initial_pose.orientation);
     let lin = tp.accel_mps2.iter().map(|a| r0.inverse_transform_vector(a)).collect();

@@ -1,8 +1,11 @@
 //! Issue 3 acceptance on the full ATB occupant in the ACES II seat: settle (item 3), convergence and
 //! method agreement (item 2), determinism (item 9), bad input (item 8).
 
-use egress::scenario::convergence::convergence;
-use egress::scenario::{build, settle, simulate, ScenarioSpec};
+use egress::outputs::simulate::simulate;
+use egress::scenario::build::build;
+use egress::scenario::settle::settle;
+use egress::spec::scenario::ScenarioSpec;
+use egress::studies::convergence::convergence;
 use rayon::prelude::*;
 
 fn default_spec() -> ScenarioSpec {
@@ -48,7 +51,7 @@ fn halving_the_step_and_exact_joints_change_the_cg_by_under_one_percent() {
 fn same_scenario_same_bits_also_in_parallel() {
     let mut spec = default_spec();
     spec.duration_s = 0.1;
-    let fp = |s: &egress::scenario::Simulation| {
+    let fp = |s: &egress::outputs::simulate::Simulation| {
         let mut v = s.record.fingerprint();
         v.extend(s.cg_disp_m.iter().map(|x| x.to_bits()));
         v.extend(s.lumbar.compression_n().iter().chain(&s.neck_cfc.axial_n()).map(|x| x.to_bits()));
@@ -83,6 +86,6 @@ fn scenario_bad_input_is_a_clear_error() {
     assert!(e.contains("XX"), "{e}");
     // RON scenario with an unknown field: file, line and column
     let text = "(\n  occupant: \"gebod-50m\",\n  seat: \"aces2\",\n  dt: 1e-4,\n)";
-    let e = egress::ron_io::parse_ron::<ScenarioSpec>("s.ron", text).unwrap_err().to_string();
+    let e = egress::io::ron::parse_ron::<ScenarioSpec>("s.ron", text).unwrap_err().to_string();
     assert!(e.starts_with("s.ron:4:"), "{e}");
 }

@@ -2,7 +2,7 @@
 //! against Table 1's statistics, and regression checks of the reported comparison.
 
 use egress::paper::data::{table1, table2};
-use egress::paper::reproduce::run;
+use egress::studies::reproduce::run;
 use egress::units::{FOOT, G};
 
 #[test]

@@ -4,11 +4,12 @@
 
 use std::process::Command;
 
-use egress::body::spec::OccupantSpec;
+use egress::io::ron::parse_ron;
+use egress::outputs::simulate::simulate;
 use egress::population::regression::{samples, Regression, Sample, GEBOD_50M_STATURE_IN, SEGMENT_FIELDS};
 use egress::population::{generate, parse_name, Anthropometry, Sex};
-use egress::ron_io::parse_ron;
-use egress::scenario::{simulate, ScenarioSpec};
+use egress::spec::body::OccupantSpec;
+use egress::spec::scenario::ScenarioSpec;
 
 fn gebod_50m() -> OccupantSpec {
     parse_ron("gebod-50m.ron", include_str!("../occupants/gebod-50m.ron")).unwrap()
@@ -222,7 +223,7 @@ fn occupant_command() {
     assert!(!out.exists());
     let r = run(&["occupant", "--sex", "male", "--percentile", "95", "--out", out.to_str().unwrap()]);
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
-    let o = egress::body::load_occupant(&out).unwrap();
+    let o = egress::model::load::load_occupant(&out).unwrap();
     let a = Anthropometry::percentile(Sex::Male, 95.0, "x").unwrap();
     // segment weights are written to 1e-6 lb: the 15 add up to the body weight within 1e-5 lb
     assert!((o.total_mass_kg() / 0.45359237 - a.weight_lb).abs() < 1e-5);
@@ -259,7 +260,7 @@ fn committed_population_files_are_current() {
         ("male-245lb", "male:245lb:73.6in"),
     ] {
         let a = parse_name(name).unwrap().unwrap();
-        let text = egress::population::to_ron(&a, &generate(&a).unwrap()).unwrap();
+        let text = egress::population::generate::to_ron(&a, &generate(&a).unwrap()).unwrap();
         let path = format!("{}/occupants/population/{file}.ron", env!("CARGO_MANIFEST_DIR"));
         assert_eq!(
             std::fs::read_to_string(&path).unwrap(),
@@ -275,7 +276,8 @@ fn committed_population_files_are_current() {
 /// at Assembly::new's 1e-4 rad). The run must start, and its pin axes must agree to round-off.
 #[test]
 fn heavy_occupants_re_pose_in_the_tower_seat() {
-    use egress::scenario::{build, settle};
+    use egress::scenario::build::build;
+    use egress::scenario::settle::settle;
     for name in ["male-95", "male:245lb:73.6in"] {
         let mut spec = ScenarioSpec::default_for(name, "tower");
         spec.duration_s = 0.01;
@@ -284,7 +286,7 @@ fn heavy_occupants_re_pose_in_the_tower_seat() {
         let (settled, _) = settle(&sc, spec.settle_max_s).unwrap_or_else(|e| panic!("{name}: {e}"));
         let a = &settled.assembly;
         for (j, d) in a.joints().iter().zip(&a.desc().joints) {
-            if let egress::multibody::JointType::Pin { axis } = d.kind {
+            if let egress::model::assembly::JointType::Pin { axis } = d.kind {
                 let (bp, bc) = (&a.desc().bodies[j.parent], &a.desc().bodies[j.child]);
                 let ap = bp.orientation * d.frame_in_parent * axis;
                 let ac = bc.orientation * j.frame_in_child * axis;

@@ -130,7 +130,7 @@ fn sweep_summary_records_its_provenance() {
 #[test]
 fn population_occupants_are_recorded_by_the_file_they_generate() {
     use egress::scenario::provenance::Provenance;
-    use egress::scenario::ScenarioSpec;
+    use egress::spec::scenario::ScenarioSpec;
     let of = |name: &str| {
         let spec = ScenarioSpec::default_for(name, "aces2");
         let p = Provenance::of::<&Path>(&spec, &[], &[]).unwrap();
@@ -142,7 +142,8 @@ fn population_occupants_are_recorded_by_the_file_they_generate() {
     assert_eq!(a.sha256, of("female-5").sha256);
     assert_ne!(a.sha256, of("male-95").sha256);
     let built = egress::population::parse_name("female-5").unwrap().unwrap();
-    let text = egress::population::to_ron(&built, &egress::population::generate(&built).unwrap()).unwrap();
+    let text =
+        egress::population::generate::to_ron(&built, &egress::population::generate(&built).unwrap()).unwrap();
     let path = dir("population").join("female-5.ron");
     std::fs::write(&path, text).unwrap();
     assert_eq!(a.sha256, sha256sum(&path), "the hash of the file `egress occupant` would write");

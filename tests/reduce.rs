@@ -3,10 +3,10 @@
 //! Test signal: seat acceleration s(t) = a smooth 0.3 s pulse; occupant = s(t) + A sin(w t) for t >= 0
 //! (both 0 before the trigger). The exact relative displacement is
 //! d(t) = A t / w - A sin(w t) / w^2. With step h the trapezoid rule applied twice gives (module
-//! docs of `egress::reduce`) |d_h(t) - d(t)| <= h^2 (A w t + A w^2 t^2 / 2) / 12 (second order).
+//! docs of `egress::signal::reduce`) |d_h(t) - d(t)| <= h^2 (A w t + A w^2 t^2 / 2) / 12 (second order).
 
-use egress::cfc::Cfc;
-use egress::reduce::{reduce, ReduceOptions, Reduced};
+use egress::signal::cfc::Cfc;
+use egress::signal::reduce::{reduce, ReduceOptions, Reduced};
 use std::f64::consts::PI;
 
 const A: f64 = 20.0; // relative acceleration amplitude [m/s^2]

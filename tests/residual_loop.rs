@@ -3,15 +3,17 @@
 //! regeneration of `validation/loop/results/bench.json` and the 9-test 10 kHz timing.
 
 use egress::commands::{loop_cmd, synth_cmd};
-use egress::lumped::{simulate, DampingMode, LumpedModel, Spring};
+use egress::lumped::params::{DampingMode, LumpedModel, Spring};
+use egress::lumped::solver::simulate;
 use egress::paper::pulse::TowerStats;
 use egress::residual::augmented::AugmentedModel;
 use egress::residual::bench::{
     archive_bench, archive_config, archive_options, bench_config, bench_options, scenario, Scenario,
 };
+use egress::residual::curve::options::LoopOptions;
+use egress::residual::curve::{prepare, run_loop};
 use egress::residual::noise::NoiseParams;
 use egress::residual::synth::{generate, truth_model, SynthConfig, OUT_OF_LIBRARY};
-use egress::residual::{prepare, run_loop, LoopOptions};
 use egress::units::{G, INCH, LBF_PER_IN, LB_MASS};
 
 fn report(s: &Scenario) {
@@ -265,7 +267,7 @@ fn regenerate_validation_numbers() {
     for x in &s {
         report(x);
     }
-    egress::output::write_json(std::path::Path::new("validation/loop/results/bench.json"), &s).unwrap();
+    egress::io::write::write_json(std::path::Path::new("validation/loop/results/bench.json"), &s).unwrap();
 }
 
 /// Acceptance (6): the loop on a 9-test campaign at 10 kHz on one core (target < 10 s):
@@ -300,7 +302,7 @@ fn benchmark_nine_tests_10khz_one_core() {
 #[test]
 #[ignore]
 fn calibration_of_diagnostics() {
-    use egress::residual::SeatKernel;
+    use egress::residual::curve::campaign::SeatKernel;
     let n: u64 = std::env::var("EGRESS_CAL_SEEDS").ok().and_then(|v| v.parse().ok()).unwrap_or(40);
     let rate: f64 = std::env::var("EGRESS_CAL_RATE").ok().and_then(|v| v.parse().ok()).unwrap_or(2000.0);
     let variants: Vec<(SeatKernel, bool)> = match std::env::var("EGRESS_CAL_VARIANTS").as_deref() {
@@ -529,9 +531,9 @@ fn regenerate_archive_numbers() {
     }
     md.push_str(&format!("\n{} seeds per scenario; run time {:.0} s\n", n, t0.elapsed().as_secs_f64()));
     eprintln!("{md}");
-    egress::output::write_json(std::path::Path::new("validation/loop/results/archive_bench.json"), &s)
+    egress::io::write::write_json(std::path::Path::new("validation/loop/results/archive_bench.json"), &s)
         .unwrap();
-    egress::output::write_atomic(
+    egress::io::write::write_atomic(
         std::path::Path::new("validation/loop/results/archive_bench.md"),
         md.as_bytes(),
     )

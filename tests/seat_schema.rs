@@ -2,13 +2,15 @@
 //! table rendered from it), the seat schema's plane roles, `seat check`'s function use, the
 //! first-class seat parameters and a seat with a 5 deg steeper back that runs.
 
-use egress::body::builtin_seat;
-use egress::body::role::{plane_roles, PlaneRole};
-use egress::body::seat_params::seat_geometry;
-use egress::body::seat_report::seat_report;
 use egress::forces::contact::ContactState;
-use egress::scenario::keys::{markdown_table, KEYS};
-use egress::scenario::{build, simulate, ScenarioSpec};
+use egress::model::load::builtin_seat;
+use egress::model::role::{plane_roles, PlaneRole};
+use egress::model::seat_params::seat_geometry;
+use egress::model::seat_report::seat_report;
+use egress::outputs::simulate::simulate;
+use egress::scenario::build::build;
+use egress::spec::keys::{markdown_table, KEYS};
+use egress::spec::scenario::ScenarioSpec;
 use egress::units::{INCH, LBF};
 
 fn aces2() -> ScenarioSpec {
@@ -89,7 +91,7 @@ fn a_role_given_in_the_file_wins() {
         "owner: Seat, role: Some(Other), points_in: ((0.0, 9.0, -40.0)",
         1,
     );
-    let seat = egress::body::load_seat_str("tower-edited", &text).unwrap();
+    let seat = egress::model::load::load_seat_str("tower-edited", &text).unwrap();
     let r = plane_roles(&seat);
     assert_eq!((r[1].role, r[1].given), (PlaneRole::Other, true));
     // with no back plane left the back angle cannot be set: a clear error, not a guess
@@ -124,7 +126,7 @@ fn a_5_deg_steeper_back_turns_the_back_about_y_and_runs() {
     let mut spec = aces2();
     spec.set("back_angle_deg=8").unwrap();
     let steep = build(&spec, "steeper").unwrap();
-    let normal = |sc: &egress::scenario::Scenario, name: &str| {
+    let normal = |sc: &egress::scenario::build::Scenario, name: &str| {
         sc.assembly
             .desc()
             .seat
@@ -204,7 +206,7 @@ fn pan_angle_pulse_scale_anchors_and_belts_are_first_class() {
     stiff.set("belt_stiffness_scale=2").unwrap();
     let st = build(&stiff, "stiff").unwrap();
     for e in [0.001, 0.01, 0.05] {
-        let force = |sc: &egress::scenario::Scenario| {
+        let force = |sc: &egress::scenario::build::Scenario| {
             sc.assembly.desc().belts[0].belt.law.step(&mut ContactState::default(), e, 0.0)
         };
         // 25000 lbf per unit strain, doubled

@@ -7,7 +7,9 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use egress::scenario::{build, settle_key, ScenarioSpec};
+use egress::scenario::build::build;
+use egress::scenario::settle::settle_key;
+use egress::spec::scenario::ScenarioSpec;
 use egress::sweep::design::{latin_hypercube, Design, Factor, Hypercube, Range, Shard};
 use egress::sweep::summary::{header, row, Metrics};
 

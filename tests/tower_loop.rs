@@ -3,8 +3,8 @@
 //! Table 2 models; features from a known model plus Gaussian reading noise), then the real Table 1.
 
 use egress::residual::augmented::{AugmentedModel, PhysParams};
+use egress::residual::effects::Effect;
 use egress::residual::tower::{curve, features, rows, run_tower_loop, TowerOptions, TowerRow};
-use egress::residual::Effect;
 use egress::units::INCH;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -127,7 +127,7 @@ fn real_table1_loop() {
 /// (`validation/loop/tower/README.md`).
 #[test]
 fn linear_baseline_names_bottoming() {
-    use egress::fit::ModelKind;
+    use egress::fit::problem::ModelKind;
     let o = TowerOptions {
         baseline: ModelKind::Linear,
         library: Effect::library(ModelKind::Linear),
@@ -167,7 +167,7 @@ fn linear_baseline_names_bottoming() {
 /// at least 8 of 10 seeds, and the held-out displacement error falls whenever it does.
 #[test]
 fn linear_baseline_on_bilinear_truth_finds_bottoming() {
-    use egress::fit::ModelKind;
+    use egress::fit::problem::ModelKind;
     let o = TowerOptions {
         baseline: ModelKind::Linear,
         library: Effect::library(ModelKind::Linear),

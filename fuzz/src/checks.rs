@@ -14,12 +14,15 @@
 
 use std::borrow::Cow;
 
-use egress::atb::{deck::Deck, gebod, import::import};
-use egress::body::model::{Ellipsoid, Occupant, Seat, Segment};
-use egress::body::{load_occupant_str, load_seat_str, validate};
+use egress::atb::deck::Deck;
+use egress::atb::gebod;
+use egress::atb::import::import;
+use egress::io::testdata::{parse_csv, parse_pulse_csv, TestRecord};
 use egress::lumped::params::{LumpedModel, Spring};
-use egress::scenario::spec::ScenarioSpec;
-use egress::testdata::{parse_csv, parse_pulse_csv, TestRecord};
+use egress::model::body::{Ellipsoid, Occupant, Seat, Segment};
+use egress::model::load::{load_occupant_str, load_seat_str};
+use egress::model::validate;
+use egress::spec::scenario::ScenarioSpec;
 use egress::Error;
 
 /// The file name the CSV parsers are given.

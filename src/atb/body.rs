@@ -1,5 +1,5 @@
-//! A body as ATB's cards B.2-B.5 give it (read from a `.lin` deck by [`super::import`] or from a GEBOD
-//! `.ain` file by [`super::gebod`]), and its conversion to egress's segment and joint specs, by the
+//! A body as ATB's cards B.2-B.5 give it (read from a `.lin` deck by [`crate::atb::import`] or from a GEBOD
+//! `.ain` file by [`crate::atb::gebod`]), and its conversion to egress's segment and joint specs, by the
 //! rules of the hand transcriptions:
 //! - B.2: weight, principal moments, ellipsoid semi-axes and centre in deck units; B.2.b (or the
 //!   `.ain` second line) the principal-axis yaw, pitch, roll.
@@ -9,7 +9,7 @@
 //!   the other four flexure values; a pin joint has no torsion spring (its torsion values must be 0).
 //! - B.5: viscous, Coulomb, Coulomb full-friction angular velocity.
 
-use crate::body::spec::{
+use crate::spec::body::{
     EllipsoidSpec, JointKindSpec, JointResistanceSpec, JointSpec, SegmentSpec, SpringSpec, V3,
 };
 use crate::{Error, Result};

@@ -16,7 +16,7 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use crate::body::pulse::bracket;
+use crate::numerics::interp::bracket;
 use crate::{Error, Result};
 
 /// A CSV table of named columns.
@@ -79,7 +79,7 @@ impl Table {
     /// Read `path`: a CSV file, or a run folder holding `atb_channels.csv`.
     pub fn read(path: &Path) -> Result<Table> {
         let file = if path.is_dir() { path.join("atb_channels.csv") } else { path.to_path_buf() };
-        let text = crate::input::read_text(&file)?;
+        let text = crate::io::input::read_text(&file)?;
         Self::parse(&file.display().to_string(), &text)
     }
 

@@ -98,7 +98,7 @@ impl Deck {
 
     /// Read and split the deck at `path`.
     pub fn read(path: &std::path::Path) -> Result<Deck> {
-        let text = crate::input::read_text(path)?;
+        let text = crate::io::input::read_text(path)?;
         Deck::parse(&path.display().to_string(), &text)
     }
 

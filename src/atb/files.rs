@@ -7,9 +7,9 @@ use ron::extensions::Extensions;
 use ron::ser::PrettyConfig;
 use serde::Serialize;
 
-use super::import::Imported;
-use crate::output::{user_path, write_atomic};
-use crate::scenario::ScenarioSpec;
+use crate::atb::import::Imported;
+use crate::io::write::{user_path, write_atomic};
+use crate::spec::scenario::ScenarioSpec;
 use crate::{Error, Result};
 
 /// The paths the files were written to.

@@ -13,7 +13,7 @@
 //! - B.5: viscous, Coulomb, Coulomb full-friction angular velocity (6 columns each; blank = 0);
 //! - B.6: integration tests (not read).
 
-use super::body::{Body, JointCards, SegmentCards};
+use crate::atb::body::{Body, JointCards, SegmentCards};
 use crate::{Error, Result};
 
 /// One fixed-column line.
@@ -196,7 +196,7 @@ pub fn parse(file: &str, text: &str) -> Result<Body> {
 
 /// Read the GEBOD body file at `path`.
 pub fn read(path: &std::path::Path) -> Result<Body> {
-    let text = crate::input::read_text(path)?;
+    let text = crate::io::input::read_text(path)?;
     parse(&path.display().to_string(), &text)
 }
 

@@ -2,8 +2,8 @@
 //! (`seats/aces2.ron`, `occupants/atb-95m.ron`) follow; `validation/atb/cards.md` tables them card by
 //! card. A card or field value egress does not model is refused ([`crate::Error::Input`], exit 2)
 //! with the deck line, the card and the field. What it makes is then checked as `simulate` checks
-//! the files when it loads them ([`crate::body::validate`]); a value that check refuses is reported
-//! at its deck line, card and field too ([`super::origin`]), and nothing is written.
+//! the files when it loads them ([`crate::model::validate`]); a value that check refuses is reported
+//! at its deck line, card and field too ([`crate::atb::origin`]), and nothing is written.
 //!
 //! Segment numbers follow ATB: body segments 1..NSEG (B.2), then the vehicles' new segments (C.2.a
 //! driven segment NVEH + 1, or 0 for the primary vehicle, which ends card group C), then the ground
@@ -15,11 +15,11 @@ use std::collections::BTreeMap;
 
 use nalgebra::Rotation3;
 
-use super::body::{Body, JointCards, SegmentCards};
-use super::deck::{Card, Cursor, Deck};
-use super::origin::{self as o, Origins, Place};
-use crate::body::spec::*;
-use crate::body::validate;
+use crate::atb::body::{Body, JointCards, SegmentCards};
+use crate::atb::deck::{Card, Cursor, Deck};
+use crate::atb::origin::{self as o, Origins, Place};
+use crate::model::validate;
+use crate::spec::body::*;
 use crate::units::DEG;
 use crate::{Error, Result};
 
@@ -219,7 +219,7 @@ pub fn import(deck: &Deck, body: Option<&Body>) -> Result<Imported> {
 
 /// Read the deck at `deck` and, when given, the GEBOD body file at `body`, and import them.
 pub fn import_deck(deck: &std::path::Path, body: Option<&std::path::Path>) -> Result<Imported> {
-    let body = body.map(super::gebod::read).transpose()?;
+    let body = body.map(crate::atb::gebod::read).transpose()?;
     import(&Deck::read(deck)?, body.as_ref())
 }
 

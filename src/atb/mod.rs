@@ -3,7 +3,7 @@
 //! a run with an ATB reference run ([`compare`]).
 //!
 //! ATB (the Articulated Total Body model, Calspan lineage) prints time histories in its own terms;
-//! egress writes the same quantities as `atb_channels.csv` ([`crate::scenario::atb_channels`]) so
+//! egress writes the same quantities as `atb_channels.csv` ([`crate::outputs::atb_channels`]) so
 //! that a run and ATB's can be laid side by side, channel by channel.
 
 pub mod body;

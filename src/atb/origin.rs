@@ -1,5 +1,5 @@
 //! Where each field of an imported occupant or seat came from. The importer checks what it makes
-//! with the validation `simulate` applies when it loads the files ([`crate::body::validate`]); what
+//! with the validation `simulate` applies when it loads the files ([`crate::model::validate`]); what
 //! that validation refuses names a field of the spec (`segments[0].weight_lb`), which [`Origins`]
 //! turns into the deck line, the card and the card's field that gave the value
 //! (`ejection.lin:8: card B.2.a field 2 (segment LT weight = -34.77): ...`).
@@ -8,7 +8,7 @@
 //! [`Field`]s saying which card fields each of them was read from; the longest matching path wins,
 //! so a joint's `resistance.flexure.` (card B.4.a) overrides the joint's own card B.3.a.
 
-use super::deck::{field_message, Card};
+use crate::atb::deck::{field_message, Card};
 use crate::{Error, Result};
 
 /// A card as read, kept for errors: its file, name, line and fields.

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use crate::atb::compare::{compare, Table};
 use crate::atb::import::import_deck;
-use crate::output::{user_path, write_atomic, write_json, RunDir};
+use crate::io::write::{user_path, write_atomic, write_json, RunDir};
 use crate::plot::{draw, Chart, Line};
 use crate::Result;
 

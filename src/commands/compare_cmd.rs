@@ -2,11 +2,11 @@
 //! multibody scenario, fits linear and bilinear lumped models over the fit window, simulates them and
 //! the paper's Table 2 human rows, and writes the overlay, the residuals and the error table.
 
-use super::scenario_args::{FitWindowArg, RunArgs};
-use crate::output::{write_atomic, write_json, RunDir};
+use crate::commands::scenario_args::{FitWindowArg, RunArgs};
+use crate::io::write::{write_atomic, write_json, RunDir};
+use crate::outputs::simulate::simulate;
 use crate::plot::{draw, Chart, Line};
-use crate::scenario::compare::{compare, Comparison};
-use crate::scenario::simulate;
+use crate::studies::compare::{compare, Comparison};
 use crate::units::INCH;
 use crate::Result;
 
@@ -85,7 +85,7 @@ pub fn run(a: &CompareArgs) -> Result<()> {
     s.summary.provenance = Some(a.run.provenance(&spec)?);
     let c = compare(&s, window)?;
     let dir = out.path();
-    super::simulate_cmd::write_outputs(&dir.join("run"), &s)?;
+    crate::commands::simulate_cmd::write_outputs(&dir.join("run"), &s)?;
     write_json(&dir.join("compare.json"), &c)?;
     write_atomic(&dir.join("errors.csv"), c.csv().as_bytes())?;
     let md = c.markdown();

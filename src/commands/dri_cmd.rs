@@ -1,6 +1,6 @@
 //! `egress dri`: Dynamic Response Index of a seat pulse.
 
-use super::pulse_input::PulseArgs;
+use crate::commands::pulse_input::PulseArgs;
 use crate::lumped::dri;
 use crate::Result;
 

@@ -2,13 +2,15 @@
 
 use std::path::{Path, PathBuf};
 
-use super::reduce_cmd::ReduceFlags;
-use crate::fit::{fit, FitOptions, FitReport, FitSeries, ModelKind};
-use crate::lumped::DampingMode;
-use crate::output::{write_atomic, write_json, RunDir};
+use crate::commands::reduce_cmd::ReduceFlags;
+use crate::fit::problem::{FitSeries, ModelKind};
+use crate::fit::report::FitReport;
+use crate::fit::{fit, FitOptions};
+use crate::io::testdata::{cg_csv, read_csv};
+use crate::io::write::{write_atomic, write_json, RunDir};
+use crate::lumped::params::DampingMode;
 use crate::plot::{draw, Chart, Line};
-use crate::reduce::reduce;
-use crate::testdata::{cg_csv, read_csv};
+use crate::signal::reduce::reduce;
 use crate::units::{INCH, LB_MASS};
 use crate::{Error, Result};
 

@@ -2,12 +2,14 @@
 
 use std::path::PathBuf;
 
-use crate::fit::ModelKind;
-use crate::lumped::DampingMode;
+use crate::fit::problem::ModelKind;
+use crate::io::testdata::read_csv;
+use crate::lumped::params::DampingMode;
+use crate::residual::curve::options::LoopOptions;
 use crate::residual::curve::report::{plot_residuals, table};
+use crate::residual::curve::{prepare, run_loop};
+use crate::residual::effects::Effect;
 use crate::residual::synth::check_flag;
-use crate::residual::{prepare, run_loop, Effect, LoopOptions};
-use crate::testdata::read_csv;
 use crate::units::LB_MASS;
 use crate::{Error, Result};
 
@@ -129,8 +131,8 @@ pub fn run(args: &LoopArgs) -> Result<()> {
     let tests = prepare(&records, &o)?;
     let report = run_loop(tests, mass, &o)?;
     if let Some(dir) = &args.out {
-        let out = crate::output::RunDir::begin(dir)?;
-        crate::output::write_json(&out.path().join("loop.json"), &report)?;
+        let out = crate::io::write::RunDir::begin(dir)?;
+        crate::io::write::write_json(&out.path().join("loop.json"), &report)?;
         plot_residuals(&report, &out.path().join("residuals.png"))?;
         out.commit()?;
     }

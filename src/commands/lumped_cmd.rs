@@ -2,11 +2,13 @@
 
 use std::path::PathBuf;
 
-use super::pulse_input::PulseArgs;
-use crate::lumped::{dri, simulate, LumpedModel};
-use crate::output::{write_atomic, write_json};
+use crate::commands::pulse_input::PulseArgs;
+use crate::io::testdata::cg_csv;
+use crate::io::write::{write_atomic, write_json};
+use crate::lumped::dri;
+use crate::lumped::params::LumpedModel;
+use crate::lumped::solver::simulate;
 use crate::plot::{draw, Chart, Line};
-use crate::testdata::cg_csv;
 use crate::units::{G, INCH};
 use crate::Result;
 

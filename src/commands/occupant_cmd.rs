@@ -2,8 +2,9 @@
 
 use std::path::PathBuf;
 
-use crate::output::write_atomic;
-use crate::population::{generate, to_ron, Anthropometry, Sex};
+use crate::io::write::write_atomic;
+use crate::population::generate::to_ron;
+use crate::population::{generate, Anthropometry, Sex};
 use crate::{Error, Result};
 
 /// Arguments of `egress occupant`.
@@ -43,7 +44,7 @@ pub fn run(a: &OccupantArgs) -> Result<()> {
         }
     };
     let spec = generate(&subject)?;
-    crate::body::validate::occupant(&a.out.display().to_string(), &spec)?;
+    crate::model::validate::occupant(&a.out.display().to_string(), &spec)?;
     write_atomic(&a.out, to_ron(&subject, &spec)?.as_bytes())?;
     let total: f64 = spec.segments.iter().filter_map(|s| s.weight_lb).sum();
     println!(

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use crate::paper::reproduce::run as reproduce;
+use crate::studies::reproduce::run as reproduce;
 use crate::units::INCH;
 use crate::Result;
 
@@ -21,7 +21,7 @@ pub struct PaperArgs {
 
 /// Run the command.
 pub fn run(a: &PaperArgs) -> Result<()> {
-    let out = crate::output::RunDir::begin(&a.out)?;
+    let out = crate::io::write::RunDir::begin(&a.out)?;
     let rep = reproduce(Some(out.path()), !a.no_curves)?;
     out.commit()?;
     println!(

@@ -2,9 +2,9 @@
 
 use std::path::PathBuf;
 
+use crate::io::testdata::read_pulse_from_trigger;
 use crate::limits;
 use crate::paper::pulse::TowerStats;
-use crate::testdata::read_pulse_from_trigger;
 use crate::{Error, Result};
 
 /// Where the seat pulse comes from.

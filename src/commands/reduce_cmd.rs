@@ -2,11 +2,11 @@
 
 use std::path::PathBuf;
 
-use crate::cfc::Cfc;
-use crate::output::write_atomic;
+use crate::io::testdata::{cg_csv, read_csv};
+use crate::io::write::write_atomic;
 use crate::plot::{draw, Chart, Line};
-use crate::reduce::{reduce, ReduceOptions};
-use crate::testdata::{cg_csv, read_csv};
+use crate::signal::cfc::Cfc;
+use crate::signal::reduce::{reduce, ReduceOptions};
 use crate::units::INCH;
 use crate::{Error, Result};
 

@@ -7,12 +7,13 @@
 use std::path::PathBuf;
 
 use crate::atb::import::import_deck;
-use crate::output::user_path;
+use crate::io::ron::parse_ron;
+use crate::io::write::user_path;
 use crate::paper::pulse::TowerStats;
-use crate::ron_io::parse_ron;
-use crate::scenario::compare::FitWindow;
 use crate::scenario::provenance::Provenance;
-use crate::scenario::{keys, Method, PulseChoice, ScenarioSpec, DEFAULT_OCCUPANT, DEFAULT_SEAT};
+use crate::spec::keys;
+use crate::spec::scenario::{Method, PulseChoice, ScenarioSpec, DEFAULT_OCCUPANT, DEFAULT_SEAT};
+use crate::studies::compare::FitWindow;
 use crate::{Error, Result};
 
 /// `--occupant`.
@@ -216,11 +217,11 @@ impl RunArgs {
     }
 
     /// The scenario these arguments describe, and where it came from; with `--atb`, the deck's
-    /// imported files are written into `out_dir`/deck (a run's staging folder, see [`crate::output::RunDir`]).
+    /// imported files are written into `out_dir`/deck (a run's staging folder, see [`crate::io::write::RunDir`]).
     pub fn spec_into(&self, out_dir: &std::path::Path) -> Result<(ScenarioSpec, String)> {
         let (mut spec, src) = match (&self.scenario, &self.atb) {
             (Some(p), _) => {
-                let text = crate::input::read_text(p)?;
+                let text = crate::io::input::read_text(p)?;
                 (parse_ron::<ScenarioSpec>(&p.display().to_string(), &text)?, p.display().to_string())
             }
             (None, Some(deck)) => {

@@ -4,12 +4,13 @@
 
 use std::path::PathBuf;
 
-use super::scenario_args::{OccupantArg, OverrideArgs};
-use crate::body::seat_report::seat_report;
-use crate::output::write_atomic;
+use crate::commands::scenario_args::{OccupantArg, OverrideArgs};
+use crate::io::write::write_atomic;
+use crate::model::seat_report::seat_report;
+use crate::outputs::seat_plot::{draw_seat, picture};
 use crate::scenario::build::build;
-use crate::scenario::seat_plot::{draw_seat, picture};
-use crate::scenario::{settle, ScenarioSpec};
+use crate::scenario::settle::settle;
+use crate::spec::scenario::ScenarioSpec;
 use crate::{Error, Result};
 
 /// Arguments of `egress seat`.

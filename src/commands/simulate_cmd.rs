@@ -3,17 +3,19 @@
 
 use std::path::PathBuf;
 
-use super::fit_cmd::{print_table, ModelArg};
-use super::scenario_args::{FitWindowArg, RunArgs};
-use crate::fit::{fit, FitOptions, FitSeries, ModelKind};
-use crate::output::{write_atomic, write_json, RunDir};
+use crate::commands::fit_cmd::{print_table, ModelArg};
+use crate::commands::scenario_args::{FitWindowArg, RunArgs};
+use crate::fit::problem::{FitSeries, ModelKind};
+use crate::fit::{fit, FitOptions};
+use crate::io::testdata::cg_csv;
+use crate::io::write::{write_atomic, write_json, RunDir};
+use crate::outputs::atb_channels::atb_channels;
+use crate::outputs::channels::{channels, csv};
+use crate::outputs::simulate::peak;
+use crate::outputs::simulate::simulate;
+use crate::outputs::simulate::Simulation;
 use crate::plot::{draw, Chart, Line};
-use crate::scenario::atb_channels::atb_channels;
-use crate::scenario::channels::{channels, csv};
-use crate::scenario::compare::FitWindow;
-use crate::scenario::simulate::peak;
-use crate::scenario::{simulate, Simulation};
-use crate::testdata::cg_csv;
+use crate::studies::compare::FitWindow;
 use crate::units::{G, INCH};
 use crate::{Error, Result};
 
@@ -22,7 +24,7 @@ fn after_help() -> String {
     format!(
         "{}{}",
         "Examples:\n  egress simulate\n  egress simulate --occupant atb-95m --seat tower --tower 15.5,45.5,0.170,0.169 --fit bilinear\n  egress simulate --set belt_slack_in=1.0 --set cushion_scale=0.5 --out out/whatif\n  egress simulate --scenario my_run.ron\n  egress simulate --atb validation/atb/decks/ejection.lin --out out/ejection\n  egress simulate --set pitch.H_deg=10 --allow-unsettled\n\n",
-        crate::scenario::keys::help_text()
+        crate::spec::keys::help_text()
     )
 }
 

@@ -4,7 +4,7 @@
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
-use super::scenario_args::{RunArgs, ScenarioArgs};
+use crate::commands::scenario_args::{RunArgs, ScenarioArgs};
 use crate::scenario::provenance::Provenance;
 use crate::sweep::design::{parse_vary, read_plan, Design, Shard};
 use crate::sweep::runner::{run_sweep, Sweep};
@@ -82,7 +82,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     // or be overridden by it: every row would be labelled with a value it did not run
     let mut given = a.base.given();
     given.extend(design.keys.iter().map(|k| ("--vary/plan", k.as_str())));
-    crate::scenario::keys::check_distinct(&given)?;
+    crate::spec::keys::check_distinct(&given)?;
     let mut files: Vec<(&'static str, PathBuf)> = Vec::new();
     if let Some(p) = &a.scenario {
         files.push(("scenario", p.clone()));

@@ -82,8 +82,8 @@ pub fn run(args: &SynthArgs) -> Result<()> {
                 s.effect, s.seeds, s.any_accepted, s.identified, s.identified_heldout_halved, s.median_heldout_reduction, s.unexplained_or_ambiguous
             );
         }
-        let out = crate::output::RunDir::begin(&args.out)?;
-        crate::output::write_json(&out.path().join("bench.json"), &scenarios)?;
+        let out = crate::io::write::RunDir::begin(&args.out)?;
+        crate::io::write::write_json(&out.path().join("bench.json"), &scenarios)?;
         return out.commit();
     }
     let cfg = SynthConfig {
@@ -102,11 +102,14 @@ pub fn run(args: &SynthArgs) -> Result<()> {
     };
     cfg.validate()?;
     let (records, truth) = generate(&cfg)?;
-    let out = crate::output::RunDir::begin(&args.out)?;
+    let out = crate::io::write::RunDir::begin(&args.out)?;
     for r in &records {
-        crate::output::write_atomic(&out.path().join(format!("{}.csv", r.name)), record_csv(r).as_bytes())?;
+        crate::io::write::write_atomic(
+            &out.path().join(format!("{}.csv", r.name)),
+            record_csv(r).as_bytes(),
+        )?;
     }
-    crate::output::write_json(&out.path().join("truth.json"), &truth)?;
+    crate::io::write::write_json(&out.path().join("truth.json"), &truth)?;
     out.commit()?;
     println!("wrote {} tests and truth.json to {}", records.len(), args.out.display());
     Ok(())

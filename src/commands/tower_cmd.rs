@@ -4,11 +4,11 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use crate::fit::ModelKind;
-use crate::output::{write_atomic, write_json};
+use crate::fit::problem::ModelKind;
+use crate::io::write::{write_atomic, write_json};
 use crate::plot::{draw, Chart, Line};
+use crate::residual::effects::Effect;
 use crate::residual::tower::{curve, rows, run_tower_loop, TowerOptions, TowerReport, FEATURES};
-use crate::residual::Effect;
 use crate::units::INCH;
 use crate::Result;
 
@@ -167,7 +167,7 @@ pub fn run(a: &TowerArgs) -> Result<()> {
     };
     let rs = rows(&o)?;
     let r = run_tower_loop(&rs, &o)?;
-    let out = crate::output::RunDir::begin(&a.out)?;
+    let out = crate::io::write::RunDir::begin(&a.out)?;
     write_json(&out.path().join("tower_loop.json"), &r)?;
     let md = markdown(&r);
     write_atomic(&out.path().join("tower_loop.md"), md.as_bytes())?;

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use crate::scenario::validation::{markdown, run as validate};
+use crate::studies::validation::{markdown, run as validate};
 use crate::Result;
 
 /// Arguments of `egress validate-multibody`.
@@ -20,7 +20,7 @@ pub fn run(a: &ValidateArgs) -> Result<()> {
     let bar = indicatif::ProgressBar::new_spinner();
     bar.set_message("running the multibody validation cases (about a minute)");
     bar.enable_steady_tick(std::time::Duration::from_millis(200));
-    let out = crate::output::RunDir::begin(&a.out)?;
+    let out = crate::io::write::RunDir::begin(&a.out)?;
     let rep = validate(Some(out.path()))?;
     out.commit()?;
     bar.finish_and_clear();

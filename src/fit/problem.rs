@@ -2,9 +2,9 @@
 //! residual = model C.G. displacement - measured C.G. displacement, stacked over every test of a
 //! campaign, all tests sharing one parameter set.
 
-use super::lm::Problem;
+use crate::fit::lm::Problem;
+use crate::lumped::params::{DampingMode, LumpedModel, Spring};
 use crate::lumped::solver::{check_input, check_resolution, simulate_into, Phases};
-use crate::lumped::{DampingMode, LumpedModel, Spring};
 use crate::{Error, Result};
 
 /// One test prepared for fitting: samples from t = 0 on, in SI.

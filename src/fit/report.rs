@@ -4,8 +4,8 @@
 use serde::Serialize;
 use std::collections::BTreeMap;
 
-use super::problem::ModelKind;
-use crate::lumped::{DampingMode, LumpedModel};
+use crate::fit::problem::ModelKind;
+use crate::lumped::params::{DampingMode, LumpedModel};
 
 /// One estimated parameter.
 #[derive(Debug, Clone, Serialize)]

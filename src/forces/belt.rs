@@ -99,7 +99,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::contact::{ContactState, ForceLaw};
+use crate::forces::contact::{ContactState, ForceLaw};
 use crate::{Error, Result};
 
 /// How belt material passes a belt point.

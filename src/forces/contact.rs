@@ -42,7 +42,7 @@
 
 use nalgebra::Vector3;
 
-use super::function::ForceFunction;
+use crate::forces::function::ForceFunction;
 use crate::units::INCH;
 use crate::{Error, Result};
 

@@ -23,7 +23,7 @@
 //! **Finite planes**: ATB's "old" boundary check (an allocation's edge-test field 0) tests the point
 //! of force application against the plane's edges; egress does the same for ATB's parallelogram
 //! (corner P1 and edges P1P2, P1P3): no contact when `x_f`'s projection falls outside it. A positive
-//! edge-test field selects ATB's `PLEDG` instead: [`super::section`].
+//! edge-test field selects ATB's `PLEDG` instead: [`crate::forces::section`].
 //!
 //! ## Ellipsoid-ellipsoid (egress's method, not ATB's `SEGSEG`)
 //! The Minkowski difference `K1 - K2` of two convex bodies has support function

@@ -38,7 +38,7 @@
 //! [`AngularSpring::new`] takes both polynomials, so either reading can be built. A negative first
 //! flexure value (ATB "use joint-torque function N", cards E.7) replaces the whole flexure card by a
 //! table of the flexure angle and azimuth: [`JointKind::BallTable`] with a
-//! [`FlexureFunction`] (module [`super::joint_function`]; its
+//! [`FlexureFunction`] (module [`crate::forces::joint_function`]; its
 //! torque is not conservative and stores no energy); on a pin joint, [`JointKind::PinTable`]. [`AngularSpring::from_atb`] refuses such a value.
 //!
 //! ## Damping ([`JointDamping`], card B.5)
@@ -53,7 +53,7 @@
 
 use nalgebra::{Matrix3, Unit, UnitQuaternion, Vector3};
 
-use super::joint_function::FlexureFunction;
+use crate::forces::joint_function::FlexureFunction;
 use crate::units::{DEG, LBF_IN};
 use crate::{Error, Result};
 
@@ -228,7 +228,7 @@ pub enum JointKind {
         torsion: AngularSpring,
     },
     /// Ball-and-socket whose flexure torque is an ATB joint-torque function (cards E.7) of the
-    /// flexure angle and its azimuth, see [`super::joint_function`]; torsion is a spring.
+    /// flexure angle and its azimuth, see [`crate::forces::joint_function`]; torsion is a spring.
     BallTable {
         /// Flexure torque magnitude `F(theta, phi)` [N m].
         flexure: FlexureFunction,

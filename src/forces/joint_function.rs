@@ -52,7 +52,7 @@
 //! so `F` could not depend on `phi`. A table whose rows differ is therefore not a gradient field: it
 //! does net work round a closed loop of bending directions (bend at one azimuth, swing to another,
 //! return at a smaller angle). No elastic energy is stored for it; the energy balance
-//! ([`crate::multibody::energy`]) leaves it out.
+//! ([`crate::engine::energy`]) leaves it out.
 
 use std::f64::consts::{PI, TAU};
 

@@ -12,7 +12,7 @@
 //! centre, and `d` is the full penetration only when the normal is a principal direction (a sphere,
 //! an upright ellipsoid); a tilted ellipsoid reads less than its deepest point's depth. As a section
 //! slides over an edge, its area, centroid and depth change continuously, unlike the
-//! point-in-parallelogram test of [`super::ellipsoid::plane_ellipsoid`] (a force that switches off
+//! point-in-parallelogram test of [`crate::forces::ellipsoid::plane_ellipsoid`] (a force that switches off
 //! whole).
 //!
 //! **Area and centroid.** In coordinates where the section is the unit disk (an affine map, which
@@ -24,7 +24,7 @@
 
 use nalgebra::{Matrix2, Vector2, Vector3};
 
-use super::ellipsoid::{tangent_basis, Ellipsoid, Penetration, Plane};
+use crate::forces::ellipsoid::{tangent_basis, Ellipsoid, Penetration, Plane};
 
 /// Smallest clipped area, as a fraction of the unit disk's, that counts as contact.
 pub const MIN_DISK_AREA: f64 = 1e-9;

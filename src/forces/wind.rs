@@ -32,7 +32,7 @@
 
 use nalgebra::{Matrix2, Vector3};
 
-use super::ellipsoid::{tangent_basis, Ellipsoid, Plane};
+use crate::forces::ellipsoid::{tangent_basis, Ellipsoid, Plane};
 
 /// Grid steps from the silhouette centre to its edge (ATB's WIND_GRID uses 10).
 pub const GRID_STEPS: i32 = 10;

@@ -16,8 +16,8 @@
 use nalgebra::Vector3;
 use serde::Serialize;
 
-use super::exact::Oscillator;
-use super::solver::{check_input, check_resolution, simulate_into, Phases};
+use crate::lumped::exact::Oscillator;
+use crate::lumped::solver::{check_input, check_resolution, simulate_into, Phases};
 use crate::units::G;
 use crate::Result;
 

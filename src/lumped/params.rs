@@ -190,7 +190,7 @@ impl LumpedModel {
         let model = LumpedModel { mass_kg, spring, damping_ratio, damping };
         // Finite, positive values can still overflow or underflow the solver's coefficients (a mass
         // of 1e-320 kg makes k/m infinite): check the coefficients the solver will use.
-        let ph = super::solver::Phases::of(&model);
+        let ph = crate::lumped::solver::Phases::of(&model);
         let phases = std::iter::once((ph.p1, 0.0)).chain(ph.p2);
         for (i, (osc, offset)) in phases.enumerate() {
             let k = if i == 0 { "k1_N_per_m" } else { "k2_N_per_m" };
@@ -272,13 +272,13 @@ impl LumpedModel {
 
     /// Parse and validate RON text; `src` names the file in errors (with line and column).
     pub fn from_ron_str(src: &str, text: &str) -> Result<Self> {
-        let spec: LumpedSpec = crate::ron_io::parse_ron(src, text)?;
+        let spec: LumpedSpec = crate::io::ron::parse_ron(src, text)?;
         LumpedModel::from_spec(src, &spec)
     }
 
     /// Load and validate a RON parameter file.
     pub fn load(path: &Path) -> Result<Self> {
-        let text = crate::input::read_text(path)?;
+        let text = crate::io::input::read_text(path)?;
         LumpedModel::from_ron_str(&path.display().to_string(), &text)
     }
 

@@ -2,7 +2,7 @@
 //!
 //! Input model: the seat acceleration is linear between samples (first-order hold). Over each sample
 //! interval the linear and each phase of the bilinear model are linear ODEs with affine forcing, solved
-//! in closed form ([`super::exact`]); the kink at `Dbot` is located inside the interval by bracketing the
+//! in closed form ([`crate::lumped::exact`]); the kink at `Dbot` is located inside the interval by bracketing the
 //! closed-form trajectory (to ~1e-18 s) and the solution restarts from the crossing in the other phase.
 //! The result is exact for piecewise-linear inputs up to round-off: there is no integrator truncation.
 //!
@@ -10,8 +10,8 @@
 //! `h * w_max <= 1` (h the largest sample interval, w_max the largest phase frequency); coarser sampling is
 //! rejected with an error.
 
-use super::exact::{Oscillator, Transition};
-use super::params::{DampingMode, LumpedModel, Spring};
+use crate::lumped::exact::{Oscillator, Transition};
+use crate::lumped::params::{DampingMode, LumpedModel, Spring};
 use crate::{Error, Result};
 
 /// Time history of the lumped model's response at the input sample times.

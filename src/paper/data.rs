@@ -1,8 +1,8 @@
 //! The paper's tables, compiled in from `validation/paper/` so the reproduction runs with no files on
 //! disk. Table 1: NADC ejection-tower tests (legible OCR rows); Table 2: fitted parameter sets.
 
-use super::pulse::TowerStats;
-use crate::lumped::LumpedModel;
+use crate::lumped::params::LumpedModel;
+use crate::paper::pulse::TowerStats;
 use crate::units::INCH;
 use crate::{Error, Result};
 

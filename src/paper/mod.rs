@@ -1,7 +1,4 @@
-//! Reproduction of the seed paper (D'Aulerio, NADC): Table 1 tower statistics, Table 2 parameter sets,
-//! reconstructed pulses, turn detection and the comparison report.
+//! The seed paper's data: Table 1 and Table 2 (`data`), the Table 1 tower pulse reconstruction (`pulse`).
 
 pub mod data;
 pub mod pulse;
-pub mod reproduce;
-pub mod turns;

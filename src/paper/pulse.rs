@@ -53,7 +53,7 @@ impl PiecewisePulse {
     /// Acceleration [m/s^2] at time `t` \[s\]: linear between the breakpoints, held at the end values
     /// (the first breakpoint is `(0, 0)`, so the pulse is 0 before it).
     pub fn accel_mps2(&self, t: f64) -> f64 {
-        crate::body::pulse::interpolate(&self.points, t)
+        crate::numerics::interp::interpolate(&self.points, t)
     }
 
     /// Sample on `0, dt, 2 dt, ...` up to `t_end` \[s\]: `(time [s], accel [m/s^2])`.

@@ -14,11 +14,12 @@ use nalgebra::{Rotation3, Vector3};
 use ron::extensions::Extensions;
 use ron::ser::PrettyConfig;
 
-use super::regression::Regression;
-use super::{Anthropometry, Sex};
-use crate::body::spec::{OccupantSpec, SeatSpec, V3};
-use crate::body::{validate, Occupant};
-use crate::ron_io::parse_ron;
+use crate::io::ron::parse_ron;
+use crate::model::body::Occupant;
+use crate::model::validate;
+use crate::population::regression::Regression;
+use crate::population::{Anthropometry, Sex};
+use crate::spec::body::{OccupantSpec, SeatSpec, V3};
 use crate::units::DEG;
 use crate::{Error, Result};
 

@@ -21,7 +21,7 @@ use std::collections::BTreeMap;
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::{ansur, Sex};
+use crate::population::{ansur, Sex};
 use crate::{Error, Result};
 
 const SEGMENTS: &str = include_str!("../../occupants/population/gebod_segments.csv");

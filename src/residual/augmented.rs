@@ -1,9 +1,9 @@
 //! Augmented lumped simulator: the declared linear/bilinear model plus any physical effects of
-//! [`super::effects`], integrated by classical RK4 at the sample rate (first-order-hold input, as the
+//! [`crate::residual::effects`], integrated by classical RK4 at the sample rate (first-order-hold input, as the
 //! exact solver assumes), with `n_sub` equal sub-steps per sample so that `h_sub * w_max <= 0.1`.
 //!
 //! Equations (compression `x` = -cg_disp, `v = x'`, `A` seat acceleration, `w1`, `w2b` the two
-//! spring phases, `c(x)` the phase damping of [`crate::lumped::DampingMode`]):
+//! spring phases, `c(x)` the phase damping of [`crate::lumped::params::DampingMode`]):
 //!
 //! ```text
 //! F   = s(x) + c(x) v + w1^2 beta x^3/d_ref^2 + w1^2 h min(0, x - x_max) + w1^2 k_m z + q v|v|
@@ -13,13 +13,13 @@
 //! cg_disp = -(x + mu/(1+mu) y)
 //! ```
 //!
-//! With no effect the result agrees with the exact solver [`crate::lumped::simulate`] to the tolerance
+//! With no effect the result agrees with the exact solver [`crate::lumped::solver::simulate`] to the tolerance
 //! checked in `tests/residual_loop.rs` (the bilinear kink is not located, so the error is O(h^2) per
 //! crossing rather than round-off).
 
-use super::effects::{Effect, COULOMB_VEPS, STIFFENING_DREF_M};
+use crate::lumped::params::{DampingMode, LumpedModel, Spring};
 use crate::lumped::solver::{simulate_into as simulate_exact, Phases};
-use crate::lumped::{DampingMode, LumpedModel, Spring};
+use crate::residual::effects::{Effect, COULOMB_VEPS, STIFFENING_DREF_M};
 
 /// Shared physical effect parameters (None = absent).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]

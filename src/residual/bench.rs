@@ -6,13 +6,14 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::augmented::AugmentedModel;
-use super::curve::campaign::Prepared;
-use super::curve::{prepare, run_loop, LoopOptions};
-use super::effects::Effect;
-use super::synth::{generate, SynthConfig, OUT_OF_LIBRARY};
-use crate::fit::ModelKind;
-use crate::reduce::{reduce, ReduceOptions};
+use crate::fit::problem::ModelKind;
+use crate::residual::augmented::AugmentedModel;
+use crate::residual::curve::campaign::Prepared;
+use crate::residual::curve::options::LoopOptions;
+use crate::residual::curve::{prepare, run_loop};
+use crate::residual::effects::Effect;
+use crate::residual::synth::{generate, SynthConfig, OUT_OF_LIBRARY};
+use crate::signal::reduce::{reduce, ReduceOptions};
 use crate::units::LB_MASS;
 use crate::Result;
 
@@ -226,7 +227,7 @@ pub fn scenario(
 }
 
 /// The campaign of the acceptance bench: 4 tests at 2 kHz (0.1 s pre-trigger, 0.3 s record), the
-/// realistic magnitudes of [`super::synth`].
+/// realistic magnitudes of [`crate::residual::synth`].
 pub fn bench_config() -> SynthConfig {
     SynthConfig { n_tests: 4, rate_hz: 2000.0, ..SynthConfig::default() }
 }

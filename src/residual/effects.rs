@@ -14,7 +14,7 @@
 //!   - `gain_error`: `phi = X_occ(t) = int int A + d` (sensitivity error `g` of the occupant channel:
 //!     `(1+g) a_occ - a_seat = rel + g a_occ`); `c = g`.
 //! * **Physical effects** (shared by the campaign, enter the dynamics; see
-//!   [`super::augmented`] for the equations). Parameters, in the order of [`Effect::param_names`]:
+//!   [`crate::residual::augmented`] for the equations). Parameters, in the order of [`Effect::param_names`]:
 //!   - `stiffening` `[beta]`: spring `+ w1^2 beta x^3 / d_ref^2`, `d_ref` = 1 in.
 //!   - `hysteresis` `[h]`: unloading from the running maximum `x_max` with stiffness `w1^2 (1+h)`:
 //!     `+ w1^2 h (x - x_max)` when `x < x_max`, 0 while loading.
@@ -94,13 +94,13 @@ impl Effect {
 
     /// The library for a declared model of kind `kind`: every effect, `bottoming` only for a linear
     /// baseline (a bilinear model has its kink already).
-    pub fn library(kind: crate::fit::ModelKind) -> Vec<Effect> {
+    pub fn library(kind: crate::fit::problem::ModelKind) -> Vec<Effect> {
         Effect::ALL.iter().copied().filter(|e| e.applies_to(kind)).collect()
     }
 
     /// True when the effect is a candidate for a declared model of kind `kind`.
-    pub fn applies_to(self, kind: crate::fit::ModelKind) -> bool {
-        self != Effect::Bottoming || kind == crate::fit::ModelKind::Linear
+    pub fn applies_to(self, kind: crate::fit::problem::ModelKind) -> bool {
+        self != Effect::Bottoming || kind == crate::fit::problem::ModelKind::Linear
     }
 
     /// JSON / CLI name.

@@ -23,7 +23,7 @@
 
 use serde::Serialize;
 
-use super::diagnose::chi2_sf;
+use crate::residual::diagnose::chi2_sf;
 
 /// Gate settings.
 #[derive(Debug, Clone, Copy, Serialize)]

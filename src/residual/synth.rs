@@ -3,7 +3,7 @@
 //! pre-trigger window (the CSV contract), with the truth alongside.
 //!
 //! Recipe per test `i`: seat pulse from the seed paper's Table 1 row `i mod 9` (reconstructed shape of
-//! [`crate::paper::pulse`]); true relative motion from [`super::augmented::AugmentedModel`] (or the
+//! [`crate::paper::pulse`]); true relative motion from [`crate::residual::augmented::AugmentedModel`] (or the
 //! out-of-library pan resonance); occupant channel = seat + `cg_disp''`; measurement effects applied to
 //! the occupant channel after the trigger (a zero shift, a drift, a gain, a delay); each channel gets a
 //! constant bias (present in the pre-trigger window, so mean removal takes it out), white noise
@@ -23,11 +23,11 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use serde::Serialize;
 
-use super::augmented::{AugmentedModel, PhysParams};
-use super::effects::Effect;
+use crate::io::testdata::TestRecord;
 use crate::lumped::exact::Oscillator;
-use crate::lumped::{DampingMode, LumpedModel, Spring};
-use crate::testdata::TestRecord;
+use crate::lumped::params::{DampingMode, LumpedModel, Spring};
+use crate::residual::augmented::{AugmentedModel, PhysParams};
+use crate::residual::effects::Effect;
 use crate::units::{G, INCH, LBF_PER_IN, LB_MASS};
 use crate::{Error, Result};
 
@@ -350,7 +350,7 @@ pub fn generate(cfg: &SynthConfig) -> Result<(Vec<TestRecord>, Truth)> {
 /// digitized curve as `time[s],seat_accel[m/s^2],cg_disp[m]`.
 pub fn record_csv(rec: &TestRecord) -> String {
     match &rec.cg_disp_m {
-        Some(d) => crate::testdata::cg_csv(&rec.time_s, &rec.seat_accel_mps2, d, &[]),
+        Some(d) => crate::io::testdata::cg_csv(&rec.time_s, &rec.seat_accel_mps2, d, &[]),
         None => raw_pair_csv(rec),
     }
 }

@@ -18,31 +18,35 @@
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 use std::collections::BTreeMap;
 
-use super::spec::{CardCReading, ContactPoint, JointNeutral, Method, PlaneEdges, PulseChoice, ScenarioSpec};
-use crate::body::model::{
-    BeltPointFriction, ContactLaw as BodyLaw, Form, Function, JointKind as BodyJointKind, PlaneOwner,
-    Spring as BodySpring,
-};
-use crate::body::model::{Wind, WindLaw};
-use crate::body::pulse::Pulse;
-use crate::body::role::PlaneRole;
-use crate::body::spec::{MotionReferenceSpec, TableInterpolationSpec};
-use crate::body::{
-    builtin_occupant, builtin_seat, load_occupant, load_seat, EjectionConfig, Occupant, Posture, Seat,
-};
+use crate::engine::engine::Settings;
+use crate::engine::world::JointMethod;
 use crate::forces::belt::{Belt, BeltSurface, PointFriction};
 use crate::forces::contact::{ForceLaw, Friction};
 use crate::forces::ellipsoid::Plane;
 use crate::forces::function::ForceFunction;
 use crate::forces::joint::{AngularSpring, JointDamping, JointKind, JointResistance};
-use crate::multibody::seat::LinearFrame;
-use crate::multibody::{
+use crate::io::testdata::read_pulse_from_trigger;
+use crate::model::assembly::{
     Assembly, AssemblyDesc, BeltDesc, BeltPointDesc, BodyDesc, ContactEllipsoid, EdgeRule,
-    EllipsoidContactDesc, JointDesc, JointMethod, JointType, PlaneContactDesc, SeatAnchor, SeatDesc,
-    SeatMotion, SeatPlane, Settings,
+    EllipsoidContactDesc, JointDesc, JointType, PlaneContactDesc, SeatAnchor, SeatDesc, SeatPlane,
 };
-use crate::multibody::{GroundFrame, PlaneFrame, WindBlockerDesc, WindDesc, WindMethod, WindPressureDesc};
-use crate::testdata::read_pulse_from_trigger;
+use crate::model::assembly::{WindBlockerDesc, WindDesc, WindMethod, WindPressureDesc};
+use crate::model::body::{
+    BeltPointFriction, ContactLaw as BodyLaw, Form, Function, JointKind as BodyJointKind, PlaneOwner,
+    Spring as BodySpring,
+};
+use crate::model::body::{EjectionConfig, Occupant, Posture, Seat};
+use crate::model::body::{Wind, WindLaw};
+use crate::model::ground::{GroundFrame, PlaneFrame};
+use crate::model::load::{builtin_occupant, builtin_seat, load_occupant, load_seat};
+use crate::model::pulse::Pulse;
+use crate::model::role::PlaneRole;
+use crate::model::seat_motion::LinearFrame;
+use crate::model::seat_motion::SeatMotion;
+use crate::spec::body::{MotionReferenceSpec, TableInterpolationSpec};
+use crate::spec::scenario::{
+    CardCReading, ContactPoint, JointNeutral, Method, PlaneEdges, PulseChoice, ScenarioSpec,
+};
 use crate::units::G;
 use crate::{Error, Result};
 
@@ -78,7 +82,7 @@ pub(crate) fn load_occ(name: &str) -> Result<Occupant> {
     // a population name (`female-5`, `male:245lb:74in`) builds a GEBOD-method occupant
     if !std::path::Path::new(name).exists() {
         if let Some(subject) = crate::population::parse_name(name) {
-            return crate::population::occupant(&subject?);
+            return crate::population::generate::occupant(&subject?);
         }
     }
     match builtin_occupant(name) {
@@ -211,7 +215,7 @@ pub fn build_from(spec: &ScenarioSpec, src: &str, occ: Occupant, seat: Seat) -> 
 
 /// [`build_from`] with `spec` already validated.
 fn build_checked(spec: &ScenarioSpec, src: &str, occ: Occupant, mut seat: Seat) -> Result<Scenario> {
-    let mut notes = crate::body::seat_params::apply(
+    let mut notes = crate::model::seat_params::apply(
         &mut seat,
         spec.back_angle_deg,
         spec.pan_angle_deg,
@@ -344,8 +348,8 @@ fn bodies(occ: &Occupant, seat: &Seat, posture: &Posture) -> (Vec<BodyDesc>, Ell
 /// The occupant's joints with their resistance (spring cards or E.7 tables); a note names the E.7 joints.
 fn joints(spec: &ScenarioSpec, occ: &Occupant, notes: &mut Vec<String>) -> Result<Vec<JointDesc>> {
     let neutral = spec.joint_neutral.unwrap_or(match occ.spring_neutral {
-        crate::body::spec::SpringNeutral::JointFrames => JointNeutral::Deck,
-        crate::body::spec::SpringNeutral::InitialPosture => JointNeutral::Posture,
+        crate::spec::body::SpringNeutral::JointFrames => JointNeutral::Deck,
+        crate::spec::body::SpringNeutral::InitialPosture => JointNeutral::Posture,
     });
     let mut joints = Vec::new();
     let mut e7 = Vec::new();
@@ -428,7 +432,7 @@ fn seat_planes(seat: &Seat, src: &str) -> Result<(Vec<SeatPlane>, Vec<usize>)> {
     let p_seat = seat.initial_pose.position_m;
     let to_seat = |x: &Vector3<f64>| r_seat.inverse() * (x - p_seat);
     let mut planes = Vec::new();
-    let roles = crate::body::role::plane_roles(seat);
+    let roles = crate::model::role::plane_roles(seat);
     let mut pan = Vec::new();
     for (k, p) in seat.planes.iter().enumerate() {
         let frame = match p.owner {

@@ -7,8 +7,8 @@ use serde::Serialize;
 use sha2::{Digest, Sha256};
 use std::path::Path;
 
-use super::spec::{PulseChoice, ScenarioSpec};
-use crate::body::load::{builtin_occupant_text, builtin_seat_text};
+use crate::model::load::{builtin_occupant_text, builtin_seat_text};
+use crate::spec::scenario::{PulseChoice, ScenarioSpec};
 use crate::{Error, Result};
 
 /// SHA-256 of `bytes`, lower-case hex.
@@ -46,7 +46,7 @@ pub fn input_file(role: &str, path: &Path) -> Result<InputFile> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
     // a file egress wrote into a run's staging folder (an ATB deck's imported occupant) is named
     // by where it ends up, not by the temporary folder
-    Ok(InputFile { role: role.into(), path: crate::output::user_path(path), sha256: sha256_hex(&bytes) })
+    Ok(InputFile { role: role.into(), path: crate::io::write::user_path(path), sha256: sha256_hex(&bytes) })
 }
 
 /// The occupant or seat `name` (a built-in name or a file path) as an input of `role`.
@@ -62,7 +62,7 @@ fn body_input(role: &str, name: &str, builtin: Option<&'static str>, dir: &str) 
             Some(subject) if !Path::new(name).exists() => {
                 let subject = subject?;
                 let spec = crate::population::generate(&subject)?;
-                let text = crate::population::to_ron(&subject, &spec)?;
+                let text = crate::population::generate::to_ron(&subject, &spec)?;
                 Ok(InputFile {
                     role: role.into(),
                     path: format!("{name} (generated: GEBOD method, egress {})", env!("CARGO_PKG_VERSION")),

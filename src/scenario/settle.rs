@@ -10,9 +10,12 @@
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::Serialize;
 
-use super::build::Scenario;
-use super::provenance::sha256_hex;
-use crate::multibody::{run, Assembly, AssemblyDesc, JointType, PlaneFrame, SeatMotion, Settings};
+use crate::engine::engine::{run, Settings};
+use crate::model::assembly::{Assembly, AssemblyDesc, JointType};
+use crate::model::ground::PlaneFrame;
+use crate::model::seat_motion::SeatMotion;
+use crate::scenario::build::Scenario;
+use crate::scenario::provenance::sha256_hex;
 use crate::{Error, Result};
 
 /// How well the occupant settled.

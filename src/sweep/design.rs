@@ -8,8 +8,8 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+use crate::io::ron::parse_ron;
 use crate::limits::MAX_RUNS;
-use crate::ron_io::parse_ron;
 use crate::{Error, Result};
 
 /// One factor of the full factorial: a `--set` key and its values (as `--set` reads them).

@@ -12,8 +12,8 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use super::summary::{header as column_names, METRIC_COLUMNS, SETTLE_VERDICTS};
-use crate::output::{write_atomic, RunDir};
+use crate::io::write::{write_atomic, RunDir};
+use crate::sweep::summary::{header as column_names, METRIC_COLUMNS, SETTLE_VERDICTS};
 use crate::{Error, Result};
 
 /// What one column of `summary.csv` holds.
@@ -277,7 +277,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<usize> {
     refuse_out_holding_a_shard(dirs, out)?;
     let run = RunDir::begin(out)?;
     write_atomic(&run.path().join("summary.csv"), text.as_bytes())?;
-    super::plot::draw_summary(&text, &run.path().join("summary.png"))?;
+    crate::sweep::plot::draw_summary(&text, &run.path().join("summary.png"))?;
     run.commit()?;
     Ok(n)
 }

@@ -1,6 +1,6 @@
 //! Run a sweep: every run's scenario built and checked first (a bad `--vary` value stops the
 //! sweep before any run), one settle per distinct pre-pulse configuration
-//! ([`crate::scenario::settle_key`]: pulse-only keys share a settle), then the pulse runs, all on
+//! ([`crate::scenario::settle::settle_key`]: pulse-only keys share a settle), then the pulse runs, all on
 //! rayon's pool with a progress bar (stderr; hidden when stderr is not a terminal).
 //!
 //! The output folder: `rows/<id>.csv` holds each finished run's row (written whole), so an
@@ -16,12 +16,15 @@ use std::time::Instant;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use super::design::{Design, Run, Shard};
-use super::summary::{metrics, row};
 use crate::commands::simulate_cmd::write_outputs;
-use crate::output::write_atomic;
+use crate::io::write::write_atomic;
+use crate::outputs::simulate::simulate_settled;
+use crate::scenario::build::build;
 use crate::scenario::provenance::Provenance;
-use crate::scenario::{build, settle_key, settle_with, simulate_settled, Relaxation, ScenarioSpec, Settled};
+use crate::scenario::settle::{settle_key, settle_with, Relaxation, Settled};
+use crate::spec::scenario::ScenarioSpec;
+use crate::sweep::design::{Design, Run, Shard};
+use crate::sweep::summary::{metrics, row};
 use crate::{Error, Result};
 
 /// What a sweep needs.
@@ -173,7 +176,7 @@ pub fn run_sweep(sw: &Sweep, progress: bool) -> Result<Outcome> {
                     s.summary.provenance =
                         Some(Provenance::of(&specs[*i], &sw.files, &set).map_err(|e| e.to_string())?);
                     // each run's folder whole or absent, like `simulate --out`
-                    let d = crate::output::RunDir::begin(&sw.out.join("runs").join(run.name()))
+                    let d = crate::io::write::RunDir::begin(&sw.out.join("runs").join(run.name()))
                         .map_err(|e| e.to_string())?;
                     write_outputs(d.path(), &s).map_err(|e| e.to_string())?;
                     d.commit().map_err(|e| e.to_string())?;
@@ -196,6 +199,6 @@ pub fn run_sweep(sw: &Sweep, progress: bool) -> Result<Outcome> {
         text.push_str(&line);
     }
     write_atomic(&sw.out.join("summary.csv"), text.as_bytes())?;
-    super::plot::draw_summary(&text, &sw.out.join("summary.png"))?;
+    crate::sweep::plot::draw_summary(&text, &sw.out.join("summary.png"))?;
     Ok(Outcome { runs: runs.len(), skipped, settles: keys.len(), failed: n_failed })
 }

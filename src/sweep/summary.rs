@@ -5,11 +5,13 @@
 
 use nalgebra::Vector3;
 
-use super::design::Run;
-use crate::fit::{fit, FitOptions, FitReport, FitSeries, ModelKind};
-use crate::scenario::compare::FitWindow;
-use crate::scenario::simulate::peak;
-use crate::scenario::Simulation;
+use crate::fit::problem::{FitSeries, ModelKind};
+use crate::fit::report::FitReport;
+use crate::fit::{fit, FitOptions};
+use crate::outputs::simulate::peak;
+use crate::outputs::simulate::Simulation;
+use crate::studies::compare::FitWindow;
+use crate::sweep::design::Run;
 use crate::{Error, Result};
 
 /// The `settle` column's words: settled to rest, settled without reaching rest (`--allow-unsettled`),

@@ -6,13 +6,13 @@ use nalgebra::{DMatrix, DVector};
 use rayon::prelude::*;
 
 use crate::fit::lm::{jacobian, minimize, LmOptions, Problem};
-use crate::fit::ModelKind;
+use crate::fit::problem::ModelKind;
+use crate::lumped::params::{DampingMode, LumpedModel, Spring};
 use crate::lumped::solver::Phases;
-use crate::lumped::{DampingMode, LumpedModel, Spring};
 use crate::residual::augmented::{AugmentedModel, PhysParams};
 use crate::residual::effects::Effect;
 use crate::residual::noise::{NoiseParams, SeatResponse, Whitener};
-use crate::residual::select::{BlockOwner, ParamLayout};
+use crate::residual::select::layout::{BlockOwner, ParamLayout};
 use crate::{Error, Result};
 
 /// Seat-noise kernel of the noise model.

@@ -9,7 +9,7 @@
 //!
 //! Files: `options.rs` (settings), `prepare.rs` (records -> reduced tests + noise models),
 //! `campaign.rs` (specs, GLS problem, fits, held-out error), `problem.rs` (the loop as a
-//! [`SelectionProblem`](crate::residual::select::SelectionProblem) for the shared driver
+//! [`SelectionProblem`](crate::residual::select::driver::SelectionProblem) for the shared driver
 //! [`forward_select`]), `summary.rs` (the report's types), `report.rs` (table and plots).
 
 pub mod campaign;
@@ -27,10 +27,12 @@ use campaign::{fit_spec, heldout, Prepared, SeatKernel, Spec};
 use problem::{kernel_moved, CurveProblem};
 use summary::{dmax_of, full_uses, parameters, summary};
 
-use crate::fit::{fit, FitOptions, FitSeries};
-use crate::lumped::Spring;
+use crate::fit::problem::FitSeries;
+use crate::fit::{fit, FitOptions};
+use crate::lumped::params::Spring;
 use crate::residual::augmented::AugmentedModel;
-use crate::residual::select::{forward_select, DriverOptions, HeldoutBudget, RecordOrder, Verdict};
+use crate::residual::select::driver::{forward_select, DriverOptions, HeldoutBudget, RecordOrder};
+use crate::residual::select::verdict::Verdict;
 use crate::{Error, Result};
 
 /// Run the loop on prepared tests (whiteners are built here).

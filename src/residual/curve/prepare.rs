@@ -1,11 +1,11 @@
 //! Reduce the records of a campaign and build their noise models (the curve loop's data).
 
-use super::campaign::Prepared;
-use super::options::LoopOptions;
-use crate::fit::FitSeries;
-use crate::reduce::{reduce, ReduceOptions};
+use crate::fit::problem::FitSeries;
+use crate::io::testdata::TestRecord;
+use crate::residual::curve::campaign::Prepared;
+use crate::residual::curve::options::LoopOptions;
 use crate::residual::noise::NoiseParams;
-use crate::testdata::TestRecord;
+use crate::signal::reduce::{reduce, ReduceOptions};
 use crate::{Error, Result};
 
 /// Reduce the records of a campaign and build their noise models.

@@ -3,15 +3,15 @@
 //! Gauss-Newton covariance, the held-out error of [`heldout`], the whitened residual, and the
 //! seat-noise kernel that follows the current model between rounds.
 
-use super::campaign::{
+use crate::residual::augmented::AugmentedModel;
+use crate::residual::curve::campaign::{
     fit_spec, fit_spec_with, heldout, std_errors, GlsProblem, HeldOut, Prepared, SeatKernel, Spec, SpecFit,
 };
-use super::options::LoopOptions;
-use super::summary::full_uses;
-use crate::residual::augmented::AugmentedModel;
+use crate::residual::curve::options::LoopOptions;
+use crate::residual::curve::summary::full_uses;
 use crate::residual::effects::Effect;
 use crate::residual::gates::significance;
-use crate::residual::select::{Refit, SelectionProblem};
+use crate::residual::select::driver::{Refit, SelectionProblem};
 use crate::Result;
 
 /// The state of the curve loop between rounds.

@@ -3,8 +3,8 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use super::LoopReport;
 use crate::plot::{draw, Chart, Line};
+use crate::residual::curve::summary::LoopReport;
 use crate::units::INCH;
 use crate::Result;
 
@@ -15,7 +15,7 @@ fn mm_in(m: f64) -> String {
 /// The stdout table.
 pub fn table(r: &LoopReport) -> String {
     let mut s = String::new();
-    let names = |v: &[crate::residual::Effect]| {
+    let names = |v: &[crate::residual::effects::Effect]| {
         if v.is_empty() {
             "-".to_string()
         } else {

@@ -3,12 +3,14 @@
 
 use serde::Serialize;
 
-use super::campaign::{plain_residual, std_errors, GlsProblem, HeldOut, Prepared, SpecFit, Use};
-use crate::fit::ModelKind;
+use crate::fit::problem::ModelKind;
+use crate::residual::curve::campaign::{
+    plain_residual, std_errors, GlsProblem, HeldOut, Prepared, SpecFit, Use,
+};
 use crate::residual::diagnose::{diagnose, Diagnostics};
 use crate::residual::effects::Effect;
 use crate::residual::noise::NoiseParams;
-use crate::residual::select::Verdict;
+use crate::residual::select::verdict::Verdict;
 
 /// A named parameter with its 95 % interval.
 #[derive(Debug, Clone, Serialize)]
@@ -22,7 +24,7 @@ pub struct ParamEstimate {
 }
 
 /// One candidate's evaluation in one round: the driver's record (the curve loop keeps no detail).
-pub type Candidate = crate::residual::select::Evaluation<()>;
+pub type Candidate = crate::residual::select::driver::Evaluation<()>;
 
 /// Errors of one test.
 #[derive(Debug, Clone, Serialize)]

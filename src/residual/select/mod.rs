@@ -1,4 +1,4 @@
-//! What the curve loop ([`super::curve`]) and the tower loop ([`super::tower`]) share: the
+//! What the curve loop ([`crate::residual::curve`]) and the tower loop ([`crate::residual::tower`]) share: the
 //! forward-selection driver over a [`SelectionProblem`], the parameter layout, and the verdict.
 
 pub mod driver;

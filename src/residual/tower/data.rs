@@ -2,8 +2,8 @@
 
 use serde::Serialize;
 
-use crate::fit::ModelKind;
-use crate::lumped::LumpedModel;
+use crate::fit::problem::ModelKind;
+use crate::lumped::params::LumpedModel;
 use crate::paper::data::{table1, table2};
 use crate::residual::effects::Effect;
 use crate::residual::gates::GateConfig;

@@ -1,10 +1,10 @@
 //! A row's predicted curve and its turn features.
 
-use super::data::TowerRow;
-use crate::paper::turns::turns;
 use crate::residual::augmented::AugmentedModel;
 use crate::residual::curve::campaign::{measurement_regressors, phi_index};
 use crate::residual::effects::Effect;
+use crate::residual::tower::data::TowerRow;
+use crate::signal::turns::turns;
 
 /// The predicted curve `cg_disp` \[m\] of a row: the model's response plus its measurement terms (the
 /// curve loop's regressors, `measurement_regressors`, of the model's own response).
@@ -23,7 +23,7 @@ pub fn curve(row: &TowerRow, model: &AugmentedModel, coefs: &[(Effect, f64)]) ->
     d
 }
 
-/// Turn features of a curve (order of [`FEATURES`](super::FEATURES)), refined by a parabola through the three samples
+/// Turn features of a curve (order of [`FEATURES`](crate::residual::tower::data::FEATURES)), refined by a parabola through the three samples
 /// at each minimum. No first turn: the deepest point; no second turn: the first turn.
 pub fn features(t: &[f64], d: &[f64]) -> [f64; 4] {
     let (first, second) = turns(t, d);

@@ -3,12 +3,12 @@
 
 use nalgebra::DMatrix;
 
-use super::data::TowerRow;
-use super::features::{curve, features};
-use super::spec::{TowerFit, TowerSpec};
 use crate::fit::lm::{jacobian, minimize, LmOptions, Problem};
 use crate::residual::effects::Effect;
-use crate::residual::select::BlockOwner;
+use crate::residual::select::layout::BlockOwner;
+use crate::residual::tower::data::TowerRow;
+use crate::residual::tower::features::{curve, features};
+use crate::residual::tower::spec::{TowerFit, TowerSpec};
 
 /// Weighted feature residuals of a spec over the rows `use_rows`, each with a mask of its features.
 struct FeatureProblem<'a> {

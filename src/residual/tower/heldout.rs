@@ -2,10 +2,10 @@
 
 use serde::Serialize;
 
-use super::data::TowerRow;
-use super::features::{curve, features};
-use super::fit::fit_free;
-use super::spec::TowerFit;
+use crate::residual::tower::data::TowerRow;
+use crate::residual::tower::features::{curve, features};
+use crate::residual::tower::fit::fit_free;
+use crate::residual::tower::spec::TowerFit;
 
 /// Held-out errors of a fit: RMS of the held-out displacement features \[m\] and times \[s\].
 #[derive(Debug, Clone, Copy, Serialize)]

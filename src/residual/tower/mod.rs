@@ -5,8 +5,8 @@
 //! bilinear model with Table 2's dummy parameters (the row's Table 2 group; `unknown_group` for rows
 //! not in Table 2).
 //!
-//! Steps, mirroring the curve loop ([`super::curve`]) at the level of features:
-//! 1. **Baseline**: predict every row's features (turns of [`crate::paper::turns`], refined to sub-sample
+//! Steps, mirroring the curve loop ([`crate::residual::curve`]) at the level of features:
+//! 1. **Baseline**: predict every row's features (turns of [`crate::signal::turns`], refined to sub-sample
 //!    by a parabola through the three samples at the minimum); residual `model - Table 1`.
 //! 2. **Noise model**: one scale per feature kind from the baseline residuals, `1.4826 MAD` around
 //!    their median (the test-to-test scatter of the miss; the systematic part, the median, is what an
@@ -19,7 +19,7 @@
 //!    physical effects share their parameters over the rows, measurement effects have one coefficient
 //!    per row. Also reported, not a candidate: the declared parameters refit (shared factors on k1,
 //!    k2, Dbot, zeta), which says whether the bilinear form with other numbers would do.
-//! 5. **Gates** ([`super::gates::first_failed`]): `Delta chi2 = chi2_0 - chi2_1` against chi2(q) at
+//! 5. **Gates** ([`crate::residual::gates::first_failed`]): `Delta chi2 = chi2_0 - chi2_1` against chi2(q) at
 //!    `alpha / K`; `Delta BIC = -Delta chi2 + q ln n < -10` (a margin of 10, stricter than the curve
 //!    loop's 0: the noise scales come from the same 9 rows); Wald |t| > 3 on a physical amplitude;
 //!    held-out displacement RMS must fall: leave one row out for shared parameters; for a model with
@@ -31,7 +31,7 @@
 //!    Bonferroni over the 4 features, alpha = 0.01; `unexplained` when it fails). The weighted chi2
 //!    against chi2(n - p) is reported beside it, not used: its noise scales come from 9 rows.
 //!
-//! Steps 4 to 6 are the shared driver [`crate::residual::select::forward_select`] (every candidate
+//! Steps 4 to 6 are the shared driver [`crate::residual::select::driver::forward_select`] (every candidate
 //! passing the other gates gets the held-out evaluation; candidates recorded in library order) over
 //! this loop's `SelectionProblem` (`problem.rs`). Files: `data.rs` (Table 1 rows, options),
 //! `spec.rs` (model and parameter layout), `features.rs` (curve and turn features), `fit.rs`
@@ -62,7 +62,8 @@ use heldout::heldout;
 use problem::TowerProblem;
 use report::{errors, median};
 
-use crate::residual::select::{forward_select, DriverOptions, HeldoutBudget, RecordOrder, Verdict};
+use crate::residual::select::driver::{forward_select, DriverOptions, HeldoutBudget, RecordOrder};
+use crate::residual::select::verdict::Verdict;
 use crate::{Error, Result};
 
 /// Run the tower loop on `rows`.

@@ -2,10 +2,10 @@
 
 use serde::Serialize;
 
-use super::data::{rows_with_onset, TowerOptions, TowerRow};
-use super::fit::predictions;
-use super::report::{errors, TowerErrors};
-use super::spec::TowerFit;
+use crate::residual::tower::data::{rows_with_onset, TowerOptions, TowerRow};
+use crate::residual::tower::fit::predictions;
+use crate::residual::tower::report::{errors, TowerErrors};
+use crate::residual::tower::spec::TowerFit;
 use crate::{Error, Result};
 
 /// Reference outside the library: the pulse reconstruction's one free estimate, the catapult onset

@@ -1,14 +1,14 @@
 //! The tower loop as a selection problem for the shared driver.
 
-use super::data::{TowerOptions, TowerRow};
-use super::fit::{coefficients, fit_spec, wald_t, weighted_residuals};
-use super::heldout::{heldout, HeldOutFeatures};
-use super::report::TowerParams;
-use super::spec::TowerFit;
 use crate::residual::diagnose::chi2_sf;
 use crate::residual::effects::Effect;
 use crate::residual::gates::Significance;
-use crate::residual::select::{Refit, SelectionProblem};
+use crate::residual::select::driver::{Refit, SelectionProblem};
+use crate::residual::tower::data::{TowerOptions, TowerRow};
+use crate::residual::tower::fit::{coefficients, fit_spec, wald_t, weighted_residuals};
+use crate::residual::tower::heldout::{heldout, HeldOutFeatures};
+use crate::residual::tower::report::TowerParams;
+use crate::residual::tower::spec::TowerFit;
 use crate::Result;
 
 /// The tower loop as a [`SelectionProblem`]: refits of the current spec plus one effect on the

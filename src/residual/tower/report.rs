@@ -3,12 +3,13 @@
 use serde::Serialize;
 use statrs::distribution::{ContinuousCDF, StudentsT};
 
-use super::data::{TowerOptions, TowerRow};
-use super::fit::predictions;
-use super::onset::OnsetReference;
-use super::spec::TowerFit;
 use crate::residual::diagnose::chi2_sf;
-use crate::residual::select::{Evaluation, Verdict};
+use crate::residual::select::driver::Evaluation;
+use crate::residual::select::verdict::Verdict;
+use crate::residual::tower::data::{TowerOptions, TowerRow};
+use crate::residual::tower::fit::predictions;
+use crate::residual::tower::onset::OnsetReference;
+use crate::residual::tower::spec::TowerFit;
 
 /// The tower loop's detail of a candidate's refit (serialized in place in [`TowerCandidate`]).
 #[derive(Debug, Clone, Serialize)]

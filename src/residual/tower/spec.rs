@@ -2,11 +2,11 @@
 
 use serde::Serialize;
 
-use super::data::TowerRow;
-use crate::lumped::Spring;
+use crate::lumped::params::Spring;
 use crate::residual::augmented::{AugmentedModel, PhysParams};
 use crate::residual::effects::Effect;
-use crate::residual::select::{BlockOwner, ParamLayout};
+use crate::residual::select::layout::{BlockOwner, ParamLayout};
+use crate::residual::tower::data::TowerRow;
 
 /// Which declared (Table 2) parameters a tower model refits, as shared multiplicative factors.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

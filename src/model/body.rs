@@ -1,0 +1,584 @@
+//! Validated, immutable occupant and seat models in SI. Frames and angle conventions: see [`super`].
+
+use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
+
+use crate::model::pulse::Pulse;
+use crate::{Error, Result};
+
+/// A validated occupant: segments, joints forming a tree rooted at `LT`, initial posture.
+#[derive(Debug, Clone)]
+pub struct Occupant {
+    /// Human-readable name.
+    pub name: String,
+    /// Data source.
+    pub source: String,
+    /// Segments, in file order.
+    pub segments: Vec<Segment>,
+    /// Joints, in file order.
+    pub joints: Vec<Joint>,
+    /// Index of the root segment (`LT`).
+    pub root: usize,
+    /// Joint indices ordered so that every joint's parent segment is placed before its child (breadth first).
+    pub joint_order: Vec<usize>,
+    /// Tabulated joint-torque functions (ATB E.7), in SI.
+    pub torque_functions: Vec<TorqueFunction>,
+    /// Initial posture from the file, in the seat frame.
+    pub posture: Posture,
+    /// Neutral position of the joint springs (from the file; default `JointFrames`).
+    pub spring_neutral: crate::spec::body::SpringNeutral,
+}
+
+/// One rigid segment.
+#[derive(Debug, Clone)]
+pub struct Segment {
+    /// Name (`LT`, `CT`, ...).
+    pub name: String,
+    /// Mass \[kg\], > 0.
+    pub mass_kg: f64,
+    /// Principal moments of inertia about the C.G. [kg m^2], each > 0, each <= the sum of the other two.
+    pub principal_moments_kg_m2: Vector3<f64>,
+    /// Principal axes in the segment frame (columns = principal axes 1, 2, 3).
+    pub principal_axes: Rotation3<f64>,
+    /// Inertia tensor about the C.G. in the segment frame [kg m^2] = `P diag(I) P^T`.
+    pub inertia_kg_m2: Matrix3<f64>,
+    /// Contact ellipsoid.
+    pub ellipsoid: Ellipsoid,
+}
+
+/// A contact ellipsoid.
+#[derive(Debug, Clone)]
+pub struct Ellipsoid {
+    /// Semi-axes along the ellipsoid's own x, y, z \[m\], each > 0.
+    pub semi_axes_m: Vector3<f64>,
+    /// Centre relative to the owning segment's C.G., segment frame \[m\].
+    pub centre_m: Vector3<f64>,
+    /// Ellipsoid axes in the segment frame (identity for the segment's own ellipsoid).
+    pub orientation: Rotation3<f64>,
+}
+
+/// Joint kinematics.
+#[derive(Debug, Clone, PartialEq)]
+pub enum JointKind {
+    /// Ball and socket: three rotational degrees of freedom.
+    Ball,
+    /// Pin about the joint frame's y axis.
+    Pin {
+        /// Pin axis in the parent segment frame (unit).
+        axis_in_parent: Unit<Vector3<f64>>,
+        /// Pin axis in the child segment frame (unit).
+        axis_in_child: Unit<Vector3<f64>>,
+    },
+}
+
+/// One joint between a parent and a child segment.
+#[derive(Debug, Clone)]
+pub struct Joint {
+    /// Name (`P`, `W`, ...).
+    pub name: String,
+    /// Parent segment index.
+    pub parent: usize,
+    /// Child segment index.
+    pub child: usize,
+    /// Ball or pin.
+    pub kind: JointKind,
+    /// Joint centre relative to the parent C.G., parent frame \[m\].
+    pub location_in_parent_m: Vector3<f64>,
+    /// Joint centre relative to the child C.G., child frame \[m\].
+    pub location_in_child_m: Vector3<f64>,
+    /// Joint frame in the parent frame (columns = joint axes).
+    pub frame_in_parent: Rotation3<f64>,
+    /// Joint frame in the child frame (columns = joint axes).
+    pub frame_in_child: Rotation3<f64>,
+    /// Resistive torque characteristics.
+    pub resistance: JointResistance,
+}
+
+/// A polynomial joint spring `T = k1 θ + k2 θ^2 + k3 θ^3` (θ the flexure or torsion angle), or a
+/// ball joint's flexure given by a joint-torque function (`torque_function`; the coefficients, the
+/// dissipation and the stop are then all 0, as ATB discards them).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spring {
+    /// Linear coefficient [N m / rad].
+    pub linear_n_m_per_rad: f64,
+    /// Quadratic coefficient [N m / rad^2].
+    pub quadratic_n_m_per_rad2: f64,
+    /// Cubic coefficient [N m / rad^3].
+    pub cubic_n_m_per_rad3: f64,
+    /// ATB energy-dissipation coefficient [-], in [0, 1].
+    pub energy_dissipation: f64,
+    /// Joint stop angle \[rad\], >= 0.
+    pub stop_rad: f64,
+    /// Index into [`Occupant::torque_functions`] when the deck names a joint-torque function (ball
+    /// joints' flexure only): that function is the whole flexure torque.
+    pub torque_function: Option<usize>,
+}
+
+/// Joint resistance (ATB B.4/B.5).
+#[derive(Debug, Clone, PartialEq)]
+pub struct JointResistance {
+    /// Flexure (bending) spring.
+    pub flexure: Spring,
+    /// Torsion (twist) spring; `None` for pins.
+    pub torsion: Option<Spring>,
+    /// Viscous coefficient [N m s / rad], >= 0.
+    pub viscous_n_m_s_per_rad: f64,
+    /// Coulomb friction torque [N m], >= 0.
+    pub coulomb_n_m: f64,
+    /// Angular speed at which the full Coulomb torque acts [rad/s], > 0.
+    pub coulomb_full_speed_rad_s: f64,
+}
+
+/// A joint-torque function (ATB E.7): flexure torque table in SI, its dead bands filled in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TorqueFunction {
+    /// Deck id.
+    pub id: u32,
+    /// Deck title.
+    pub name: String,
+    /// The table `F(theta, phi)` [N m].
+    pub table: crate::forces::joint_function::FlexureFunction,
+}
+
+/// An initial posture in the seat frame.
+#[derive(Debug, Clone)]
+pub struct Posture {
+    /// Root (LT) C.G. position in the seat frame \[m\].
+    pub root_position_m: Vector3<f64>,
+    /// Orientation of each segment frame in the seat frame, indexed like [`Occupant::segments`].
+    pub orientations: Vec<Rotation3<f64>>,
+}
+
+impl Occupant {
+    /// Total mass \[kg\].
+    pub fn total_mass_kg(&self) -> f64 {
+        self.segments.iter().map(|s| s.mass_kg).sum()
+    }
+
+    /// Index of the segment called `name`.
+    pub fn segment_index(&self, name: &str) -> Option<usize> {
+        self.segments.iter().position(|s| s.name == name)
+    }
+
+    /// C.G. position of every segment in the seat frame \[m\] for `posture`: the root is placed, then each child
+    /// so that its joint centre coincides with the parent's (`p_c = p_p + R_p r_p - R_c r_c`).
+    pub fn segment_positions_m(&self, posture: &Posture) -> Vec<Vector3<f64>> {
+        let mut p = vec![Vector3::zeros(); self.segments.len()];
+        p[self.root] = posture.root_position_m;
+        for &j in &self.joint_order {
+            let jt = &self.joints[j];
+            let rp = &posture.orientations[jt.parent];
+            let rc = &posture.orientations[jt.child];
+            p[jt.child] = p[jt.parent] + rp * jt.location_in_parent_m - rc * jt.location_in_child_m;
+        }
+        p
+    }
+
+    /// Whole-body C.G. in the seat frame \[m\] for `posture` (mass-weighted mean of the segment C.G.s).
+    pub fn cg_in_seat_frame(&self, posture: &Posture) -> Vector3<f64> {
+        let p = self.segment_positions_m(posture);
+        let m: Vector3<f64> = self.segments.iter().zip(&p).map(|(s, x)| x * s.mass_kg).sum();
+        m / self.total_mass_kg()
+    }
+}
+
+/// A validated seat: its body, planes, contact functions and allocations, harness and prescribed motion.
+#[derive(Debug, Clone)]
+pub struct Seat {
+    /// Human-readable name.
+    pub name: String,
+    /// Data source.
+    pub source: String,
+    /// The seat as a rigid body (motion prescribed).
+    pub body: Segment,
+    /// Seat-frame pose in the inertial frame at t = 0.
+    pub initial_pose: SeatPose,
+    /// Contact planes.
+    pub planes: Vec<Plane>,
+    /// Extra contact ellipsoids.
+    pub extra_ellipsoids: Vec<ExtraEllipsoid>,
+    /// Functions, referenced by index from contacts and belts.
+    pub functions: Vec<Function>,
+    /// Plane-segment contacts.
+    pub plane_contacts: Vec<PlaneContact>,
+    /// Segment-segment contacts.
+    pub segment_contacts: Vec<SegmentContact>,
+    /// Harness, if any.
+    pub harness: Option<Harness>,
+    /// Prescribed seat acceleration.
+    pub pulse: Pulse,
+    /// Windblast, if any.
+    pub wind: Option<Wind>,
+}
+
+impl Seat {
+    /// The segment names this seat refers to (contacts, extra ellipsoids, belt points), without duplicates.
+    pub fn referenced_segments(&self) -> Vec<&str> {
+        let mut v: Vec<&str> = self.plane_contacts.iter().map(|c| c.segment.as_str()).collect();
+        v.extend(self.segment_contacts.iter().flat_map(|c| [c.segment_a.as_str(), c.segment_b.as_str()]));
+        v.extend(self.extra_ellipsoids.iter().map(|e| e.segment.as_str()));
+        if let Some(h) = &self.harness {
+            v.extend(h.belts.iter().flat_map(|b| b.points.iter().map(|p| p.segment.as_str())));
+        }
+        if let Some(w) = &self.wind {
+            v.extend(w.allocations.iter().flat_map(|a| {
+                std::iter::once(a.segment.as_str()).chain(a.blockers.iter().map(|b| b.0.as_str()))
+            }));
+            v.extend(w.pressures.iter().filter_map(|p| match &p.law {
+                WindLaw::Velocity { velocity_segment, .. } => Some(velocity_segment.as_str()),
+                WindLaw::Table { .. } => None,
+            }));
+        }
+        v.sort_unstable();
+        v.dedup();
+        v
+    }
+}
+
+/// The seat's pose in the inertial frame.
+#[derive(Debug, Clone)]
+pub struct SeatPose {
+    /// Seat-frame origin in the inertial frame \[m\].
+    pub position_m: Vector3<f64>,
+    /// Seat-frame axes in the inertial frame.
+    pub orientation: Rotation3<f64>,
+    /// Velocity of the origin, inertial frame [m/s].
+    pub velocity_m_s: Vector3<f64>,
+}
+
+/// Which body a plane is fixed to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlaneOwner {
+    /// The seat; plane data in the seat frame.
+    Seat,
+    /// The aircraft, moving at constant velocity; plane data in the inertial frame.
+    Aircraft,
+    /// The ground (still air); plane data in the ground frame (the aircraft frame at t = 0).
+    Ground,
+}
+
+/// A bounded plane: the parallelogram `origin + s edge_a + t edge_b`, `s, t` in [0, 1] (ATB three-point plane).
+#[derive(Debug, Clone)]
+pub struct Plane {
+    /// Deck plane number.
+    pub id: u32,
+    /// Title.
+    pub name: String,
+    /// Owner body; fixes the frame of the vectors below.
+    pub owner: PlaneOwner,
+    /// P1 \[m\].
+    pub origin_m: Vector3<f64>,
+    /// P2 - P1 \[m\].
+    pub edge_a_m: Vector3<f64>,
+    /// P3 - P1 \[m\].
+    pub edge_b_m: Vector3<f64>,
+    /// Unit normal `(P2 - P1) x (P3 - P1)`, pointing to the contact side.
+    pub normal: Unit<Vector3<f64>>,
+    /// The role the seat file gives the plane; `None`: derived ([`crate::model::role::plane_roles`]).
+    pub role: Option<crate::model::role::PlaneRole>,
+}
+
+/// An extra contact ellipsoid attached to a named segment.
+#[derive(Debug, Clone)]
+pub struct ExtraEllipsoid {
+    /// Deck ellipsoid number.
+    pub id: u32,
+    /// Owning segment name.
+    pub segment: String,
+    /// Shape and placement in the owning segment's frame.
+    pub ellipsoid: Ellipsoid,
+}
+
+/// SI unit of a function's argument or value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// Length \[m\] (deflection).
+    Length,
+    /// Force \[N\].
+    Force,
+    /// Speed [m/s] (deflection rate).
+    Speed,
+    /// Belt strain [-].
+    Strain,
+    /// Pure number.
+    Dimensionless,
+}
+
+/// The shape of a function, in SI.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Form {
+    /// Constant.
+    Constant(f64),
+    /// `sum a_k x^k` for `x_min <= x <= x_max`, held at the end values beyond.
+    Polynomial {
+        /// a0.. in SI.
+        coefficients: Vec<f64>,
+        /// Lower end of validity.
+        x_min: f64,
+        /// Upper end of validity.
+        x_max: f64,
+    },
+    /// Points with strictly increasing x, linear between, held at the end values beyond.
+    Table(Vec<(f64, f64)>),
+}
+
+impl Form {
+    /// Value at `x` (SI).
+    pub fn eval(&self, x: f64) -> f64 {
+        match self {
+            Form::Constant(c) => *c,
+            Form::Polynomial { coefficients, x_min, x_max } => {
+                let x = x.clamp(*x_min, *x_max);
+                coefficients.iter().rev().fold(0.0, |acc, a| acc * x + a)
+            }
+            Form::Table(points) => crate::numerics::interp::interpolate(points, x),
+        }
+    }
+}
+
+/// A function of one variable (ATB E cards), in SI.
+#[derive(Debug, Clone)]
+pub struct Function {
+    /// Deck id.
+    pub id: u32,
+    /// Deck title.
+    pub name: String,
+    /// What the argument is.
+    pub x: Quantity,
+    /// What the value is.
+    pub y: Quantity,
+    /// Shape.
+    pub form: Form,
+    /// E.2 D4 verbatim (across-belt friction coefficient for belt-friction functions).
+    pub d4: f64,
+}
+
+/// A contact force law; the `usize` values index [`Seat::functions`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ContactLaw {
+    /// F1(D) on loading (+ inertial spike), unloading by R, permanent set by G.
+    Classic {
+        /// Force-deflection.
+        force: usize,
+        /// Inertial spike.
+        spike: Option<usize>,
+        /// R factor.
+        r: Option<usize>,
+        /// G factor.
+        g: Option<usize>,
+    },
+    /// F1(D) + F2(D) F3(D') + F4(D').
+    RateDependent {
+        /// F1(D).
+        f1: usize,
+        /// F2(D).
+        f2: usize,
+        /// F3(D').
+        f3: usize,
+        /// F4(D').
+        f4: Option<usize>,
+    },
+}
+
+/// A plane-segment contact.
+#[derive(Debug, Clone)]
+pub struct PlaneContact {
+    /// Index into [`Seat::planes`].
+    pub plane: usize,
+    /// Contacting segment name.
+    pub segment: String,
+    /// Index into [`Seat::extra_ellipsoids`]; `None` = the segment's own ellipsoid.
+    pub ellipsoid: Option<usize>,
+    /// Force law.
+    pub law: ContactLaw,
+    /// Friction function index.
+    pub friction: Option<usize>,
+    /// ATB edge-test option, verbatim.
+    pub edge_test: i32,
+}
+
+/// A segment-segment contact.
+#[derive(Debug, Clone)]
+pub struct SegmentContact {
+    /// Segment A.
+    pub segment_a: String,
+    /// Extra ellipsoid of A (index), `None` = its own.
+    pub ellipsoid_a: Option<usize>,
+    /// Segment B.
+    pub segment_b: String,
+    /// Extra ellipsoid of B (index), `None` = its own.
+    pub ellipsoid_b: Option<usize>,
+    /// Force law.
+    pub law: ContactLaw,
+    /// Friction function index.
+    pub friction: Option<usize>,
+}
+
+/// A harness of belts.
+#[derive(Debug, Clone)]
+pub struct Harness {
+    /// Maximum belt-solution iterations.
+    pub max_iterations: u32,
+    /// Strain convergence tolerance [-].
+    pub strain_tolerance: f64,
+    /// Belts.
+    pub belts: Vec<Belt>,
+}
+
+/// A tension-only belt through a sequence of points.
+#[derive(Debug, Clone)]
+pub struct Belt {
+    /// Name.
+    pub name: String,
+    /// Force-strain function index (force \[N\] vs strain [-]).
+    pub force_strain: usize,
+    /// R function index.
+    pub r: Option<usize>,
+    /// G function index.
+    pub g: Option<usize>,
+    /// Initial slack \[m\]; negative = pretension.
+    pub initial_slack_m: f64,
+    /// Points in order.
+    pub points: Vec<BeltPoint>,
+}
+
+/// A point of a belt.
+#[derive(Debug, Clone)]
+pub struct BeltPoint {
+    /// Segment the point is on (the seat's name for anchors).
+    pub segment: String,
+    /// How belt material passes the point.
+    pub friction: BeltPointFriction,
+    /// Whether `location_m` is to be projected onto the segment's own contact ellipsoid.
+    pub on_ellipsoid: bool,
+    /// Location, segment frame (seat frame for the seat) \[m\]: relative to the segment C.G., or to its
+    /// ellipsoid centre when `on_ellipsoid` (the point proper is then on the ellipsoid surface, see
+    /// [`BeltPoint::in_segment_m`]).
+    pub location_m: Vector3<f64>,
+}
+
+impl BeltPoint {
+    /// The point relative to the segment C.G., segment frame \[m\]. On an ellipsoid (ATB F.8.D.1 KE > 0,
+    /// read as `INPUT_HARNESS` does): `c + x / sqrt(x^T Q x)` with `x` the location relative to the
+    /// ellipsoid centre `c` and `Q = R diag(1 / a_i^2) R^T` the ellipsoid's quadratic form, i.e. moved
+    /// along the ray from the centre onto the surface. `None` for a location at the centre.
+    pub fn in_segment_m(&self, ellipsoid: &Ellipsoid) -> Option<Vector3<f64>> {
+        if !self.on_ellipsoid {
+            return Some(self.location_m);
+        }
+        let local = ellipsoid.orientation.transpose() * self.location_m;
+        let r = local.component_div(&ellipsoid.semi_axes_m).norm();
+        (r > 0.0 && r.is_finite()).then(|| ellipsoid.centre_m + self.location_m / r)
+    }
+}
+
+/// How belt material passes a belt point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BeltPointFriction {
+    /// No material passes (ATB friction function 0; always at the belt ends).
+    Locked,
+    /// Coulomb stick/slip along the belt, coefficient `mu_along` [-] `>= 0` from the function's E.2
+    /// D4; `function` indexes [`Seat::functions`].
+    Coulomb {
+        /// Index of the friction function.
+        function: usize,
+        /// Along-belt friction coefficient [-].
+        mu_along: f64,
+    },
+}
+
+/// An occupant in a seat: the ATB ejection configuration (the occupant's segments + the seat as one more
+/// segment; the occupant's joints + the seat's NULL joint, which joins nothing).
+#[derive(Debug, Clone)]
+pub struct EjectionConfig {
+    /// The occupant.
+    pub occupant: Occupant,
+    /// The seat.
+    pub seat: Seat,
+}
+
+impl EjectionConfig {
+    /// Pairs `occupant` with `seat`; every segment the seat names must be an occupant segment or the seat.
+    pub fn new(occupant: Occupant, seat: Seat) -> Result<Self> {
+        for name in seat.referenced_segments() {
+            if name != seat.body.name && occupant.segment_index(name).is_none() {
+                return Err(Error::invalid(
+                    &seat.name,
+                    "segments",
+                    format!(
+                        "seat refers to segment `{name}`, which occupant `{}` does not have",
+                        occupant.name
+                    ),
+                ));
+            }
+        }
+        Ok(EjectionConfig { occupant, seat })
+    }
+
+    /// Number of segments: occupant segments + the seat.
+    pub fn segment_count(&self) -> usize {
+        self.occupant.segments.len() + 1
+    }
+
+    /// Number of joints: occupant joints + the seat's NULL joint.
+    pub fn joint_count(&self) -> usize {
+        self.occupant.joints.len() + 1
+    }
+}
+
+/// Windblast (ATB cards E.6, F.7), validated, SI.
+#[derive(Debug, Clone)]
+pub struct Wind {
+    /// Pressure functions.
+    pub pressures: Vec<WindPressure>,
+    /// Loaded segments.
+    pub allocations: Vec<WindAllocation>,
+}
+
+/// A wind pressure function.
+#[derive(Debug, Clone)]
+pub struct WindPressure {
+    /// Deck function number.
+    pub id: u32,
+    /// Deck title.
+    pub name: String,
+    /// The law.
+    pub law: WindLaw,
+}
+
+/// A wind pressure law; see [`crate::forces::wind`].
+#[derive(Debug, Clone)]
+pub enum WindLaw {
+    /// Velocity mode: per ground-axes component `-sign(V_i) Cd rho V_i^2 / 2`.
+    Velocity {
+        /// Air density `gamma p_abs / c^2` [kg/m^3].
+        density_kg_m3: f64,
+        /// Segment whose C.G. velocity relative to the ground makes the wind.
+        velocity_segment: String,
+    },
+    /// Table mode: pressure \[Pa\] in the ground's axes against time \[s\].
+    Table {
+        /// Times \[s\], strictly increasing.
+        time_s: Vec<f64>,
+        /// Pressure vectors \[Pa\], ground axes.
+        pressure_pa: Vec<Vector3<f64>>,
+    },
+}
+
+/// One wind allocation.
+#[derive(Debug, Clone)]
+pub struct WindAllocation {
+    /// Loaded segment.
+    pub segment: String,
+    /// Index into the seat's `extra_ellipsoids`; `None`: the segment's own ellipsoid.
+    pub ellipsoid: Option<usize>,
+    /// `true`: grid method with blockers; `false`: entire-area method.
+    pub grid: bool,
+    /// Index into the seat's `planes`: the wind plane.
+    pub plane: usize,
+    /// Index into `Wind::pressures`.
+    pub pressure: usize,
+    /// Drag coefficient rows `(t [s], Cd [-])`; `None`: Cd = 1.
+    pub drag: Option<Vec<(f64, f64)>>,
+    /// Shading ellipsoids: segment and index into `extra_ellipsoids` (`None`: its own ellipsoid).
+    pub blockers: Vec<(String, Option<usize>)>,
+}

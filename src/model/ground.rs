@@ -1,0 +1,87 @@
+//! The ground (still air) seen from the engine-inertial frame, and the frames contact planes are
+//! fixed in.
+//!
+//! The engine-inertial frame is the seat frame at t = 0 moving at the seat's initial ground velocity
+//! (see [`crate::model::seat_motion`]). Relative to it the ground translates at minus that velocity; the aircraft,
+//! flying at the seat's initial velocity (the ATB decks' case: the seat starts with the aircraft's
+//! speed), is at rest.
+
+use nalgebra::{UnitQuaternion, Vector3};
+
+use crate::model::seat_motion::SeatState;
+
+/// The engine-inertial frame relative to the ground.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GroundFrame {
+    /// Rotation from engine-inertial axes to ground axes (the seat's initial attitude).
+    pub to_ground: UnitQuaternion<f64>,
+    /// Velocity of the engine-inertial frame relative to the ground, engine-inertial axes [m/s].
+    pub velocity: Vector3<f64>,
+}
+
+impl Default for GroundFrame {
+    /// A ground at rest in the engine-inertial frame, axes aligned.
+    fn default() -> Self {
+        Self { to_ground: UnitQuaternion::identity(), velocity: Vector3::zeros() }
+    }
+}
+
+impl GroundFrame {
+    /// Engine-inertial position \[m\] at time `t` \[s\] of the ground point that was at `x0` [m,
+    /// engine-inertial] at t = 0.
+    #[inline]
+    pub fn point(&self, x0: &Vector3<f64>, t: f64) -> Vector3<f64> {
+        x0 - self.velocity * t
+    }
+
+    /// Velocity [m/s] relative to the ground (still air), ground axes, of a point moving at `v` [m/s]
+    /// in the engine-inertial frame.
+    #[inline]
+    pub fn air_velocity_ground(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        self.to_ground * (v + self.velocity)
+    }
+}
+
+/// The body a contact or wind plane is fixed in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlaneFrame {
+    /// The seat: the plane is given in the seat frame and moves and turns with it.
+    Seat,
+    /// The aircraft: given in the engine-inertial frame at t = 0, at rest in it.
+    Aircraft,
+    /// The ground: given in the engine-inertial frame at t = 0, moving at minus the frame's ground
+    /// velocity.
+    Ground,
+}
+
+impl PlaneFrame {
+    /// Engine-inertial position \[m\] at time `t` \[s\] of the frame's point `x` (given as described on
+    /// the variant), with the seat at `seat`.
+    #[inline]
+    pub fn point(self, x: &Vector3<f64>, t: f64, seat: &SeatState, ground: &GroundFrame) -> Vector3<f64> {
+        match self {
+            PlaneFrame::Seat => seat.to_inertial(x),
+            PlaneFrame::Aircraft => *x,
+            PlaneFrame::Ground => ground.point(x, t),
+        }
+    }
+
+    /// Engine-inertial velocity [m/s] of the frame's material point now at engine-inertial `x`.
+    #[inline]
+    pub fn velocity_at(self, x: &Vector3<f64>, seat: &SeatState, ground: &GroundFrame) -> Vector3<f64> {
+        match self {
+            PlaneFrame::Seat => seat.velocity_at(x),
+            PlaneFrame::Aircraft => Vector3::zeros(),
+            PlaneFrame::Ground => -ground.velocity,
+        }
+    }
+
+    /// Rotation from the frame's axes to engine-inertial axes.
+    #[inline]
+    pub fn rotation(self, seat: &SeatState) -> UnitQuaternion<f64> {
+        match self {
+            PlaneFrame::Seat => seat.rotation,
+            PlaneFrame::Aircraft | PlaneFrame::Ground => UnitQuaternion::identity(),
+        }
+    }
+}

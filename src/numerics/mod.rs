@@ -1,0 +1,3 @@
+//! Shared numerics below the model: interpolation (`interp`).
+
+pub mod interp;
