@@ -4,7 +4,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use egress::fit::problem::{FitSeries, ModelKind};
 use egress::fit::{fit, FitOptions};
-use egress::lumped::params::{DampingMode, LumpedModel, Spring};
+use egress::lumped::model::{DampingMode, LumpedModel, Spring};
 use egress::lumped::solver::simulate;
 use egress::paper::pulse::TowerStats;
 use egress::units::{INCH, LBF_PER_IN, LB_MASS};

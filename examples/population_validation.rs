@@ -12,7 +12,7 @@ use std::path::PathBuf;
 use rayon::prelude::*;
 
 use egress::io::write::write_atomic;
-use egress::lumped::params::Spring;
+use egress::lumped::model::Spring;
 use egress::paper::data::{table1, table2};
 use egress::plot::{draw, Chart, Line};
 use egress::population::regression::{samples, Regression, Sample};

@@ -114,7 +114,7 @@ impl Error {
 
     /// An I/O error on `path`.
     pub fn io(path: &Path, source: std::io::Error) -> Self {
-        Error::Io { path: crate::io::write::user_path(path), source }
+        Error::Io { path: crate::io::temp_name::user_path(path), source }
     }
 
     /// A RON parse error in `file`, with its line and column.

@@ -168,7 +168,7 @@ fn draw_all<DB: DrawingBackend>(
 /// leaves no partial plot.
 pub fn draw(path: &Path, charts: &[Chart], width: u32, panel_height: u32) -> Result<()> {
     register_font();
-    let err = |msg: String| Error::Plot { path: crate::io::write::user_path(path), msg };
+    let err = |msg: String| Error::Plot { path: crate::io::temp_name::user_path(path), msg };
     let size = (width, panel_height * charts.len().max(1) as u32);
     let bytes = match path.extension().and_then(|e| e.to_str()) {
         Some("svg") => {
@@ -182,7 +182,10 @@ pub fn draw(path: &Path, charts: &[Chart], width: u32, panel_height: u32) -> Res
             encode_png(&rgb, size).map_err(|e| err(format!("PNG encoding: {e}")))?
         }
         _ => {
-            return Err(Error::input(crate::io::write::user_path(path), "plot file must end in .png or .svg"))
+            return Err(Error::input(
+                crate::io::temp_name::user_path(path),
+                "plot file must end in .png or .svg",
+            ))
         }
     };
     crate::io::write::write_atomic(path, &bytes)

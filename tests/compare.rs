@@ -2,7 +2,7 @@
 //! overlay and the table on the tower pulse and on ACES II.
 
 use egress::outputs::simulate::simulate;
-use egress::outputs::simulate::Simulation;
+use egress::outputs::simulation::Simulation;
 use egress::spec::scenario::{PulseChoice, ScenarioSpec};
 use egress::studies::compare::{compare, compare_curves, FitWindow};
 

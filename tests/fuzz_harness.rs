@@ -278,7 +278,7 @@ fn error_of(target: &str, file: &str) -> String {
     let text = std::fs::read_to_string(seed_dir(target).join(file)).unwrap();
     let r = match target {
         "csv" => egress::io::testdata::parse_csv(checks::CSV_FILE, "x", &text).map(|_| ()),
-        "lumped" => egress::lumped::params::LumpedModel::from_ron_str(checks::LUMPED_FILE, &text).map(|_| ()),
+        "lumped" => egress::lumped::model::LumpedModel::from_ron_str(checks::LUMPED_FILE, &text).map(|_| ()),
         _ => unreachable!("no regression reader for {target}"),
     };
     r.expect_err(file).to_string()

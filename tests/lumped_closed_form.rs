@@ -2,7 +2,7 @@
 //! The oracles below are textbook formulas written out independently of the solver (which uses a
 //! matrix exponential with affine forcing).
 
-use egress::lumped::params::{DampingMode, LumpedModel, Spring};
+use egress::lumped::model::{DampingMode, LumpedModel, Spring};
 use egress::lumped::solver::simulate;
 use egress::units::G;
 

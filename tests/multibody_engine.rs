@@ -12,7 +12,7 @@ use egress::forces::belt::Belt;
 use egress::forces::contact::{ForceLaw, Friction};
 use egress::forces::ellipsoid::Plane;
 use egress::forces::joint::{AngularSpring, JointDamping, JointKind, JointResistance};
-use egress::lumped::params::{DampingMode, LumpedModel, Spring};
+use egress::lumped::model::{DampingMode, LumpedModel, Spring};
 use egress::lumped::solver::simulate;
 use egress::model::assembly::{
     Assembly, AssemblyDesc, BeltDesc, BeltPointDesc, BodyDesc, ContactEllipsoid, EdgeRule,

@@ -51,7 +51,7 @@ fn halving_the_step_and_exact_joints_change_the_cg_by_under_one_percent() {
 fn same_scenario_same_bits_also_in_parallel() {
     let mut spec = default_spec();
     spec.duration_s = 0.1;
-    let fp = |s: &egress::outputs::simulate::Simulation| {
+    let fp = |s: &egress::outputs::simulation::Simulation| {
         let mut v = s.record.fingerprint();
         v.extend(s.cg_disp_m.iter().map(|x| x.to_bits()));
         v.extend(s.lumbar.compression_n().iter().chain(&s.neck_cfc.axial_n()).map(|x| x.to_bits()));

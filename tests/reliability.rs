@@ -121,7 +121,7 @@ fn fits_the_data_cannot_determine_exit_1_with_the_reason() {
     // noise-free; the best fit sits on the bound with a narrow interval, and the box sets it, not the
     // data (the ACES II run along its rail, whose C.G. moves away from the pan, ends there too; before
     // session 7 such a fit was reported identifiable)
-    use egress::lumped::params::{DampingMode, LumpedModel, Spring};
+    use egress::lumped::model::{DampingMode, LumpedModel, Spring};
     use egress::lumped::solver::simulate;
     let mass_kg = 145.0 * egress::units::LB_MASS;
     let stiff = LumpedModel {

@@ -3,7 +3,7 @@
 //! regeneration of `validation/loop/results/bench.json` and the 9-test 10 kHz timing.
 
 use egress::commands::{loop_cmd, synth_cmd};
-use egress::lumped::params::{DampingMode, LumpedModel, Spring};
+use egress::lumped::model::{DampingMode, LumpedModel, Spring};
 use egress::lumped::solver::simulate;
 use egress::paper::pulse::TowerStats;
 use egress::residual::augmented::AugmentedModel;

@@ -4,11 +4,12 @@
 
 use egress::forces::contact::ContactState;
 use egress::model::load::builtin_seat;
-use egress::model::role::{plane_roles, PlaneRole};
+use egress::model::role::plane_roles;
 use egress::model::seat_params::seat_geometry;
 use egress::model::seat_report::seat_report;
 use egress::outputs::simulate::simulate;
 use egress::scenario::build::build;
+use egress::spec::choice::PlaneRole;
 use egress::spec::keys::{markdown_table, KEYS};
 use egress::spec::scenario::ScenarioSpec;
 use egress::units::{INCH, LBF};

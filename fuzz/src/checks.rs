@@ -18,7 +18,7 @@ use egress::atb::deck::Deck;
 use egress::atb::gebod;
 use egress::atb::import::import;
 use egress::io::testdata::{parse_csv, parse_pulse_csv, TestRecord};
-use egress::lumped::params::{LumpedModel, Spring};
+use egress::lumped::model::{LumpedModel, Spring};
 use egress::model::body::{Ellipsoid, Occupant, Seat, Segment};
 use egress::model::load::{load_occupant_str, load_seat_str};
 use egress::model::validate;

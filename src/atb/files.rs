@@ -8,7 +8,8 @@ use ron::ser::PrettyConfig;
 use serde::Serialize;
 
 use crate::atb::import::Imported;
-use crate::io::write::{user_path, write_atomic};
+use crate::io::temp_name::user_path;
+use crate::io::write::write_atomic;
 use crate::spec::scenario::ScenarioSpec;
 use crate::{Error, Result};
 

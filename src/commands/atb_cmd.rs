@@ -6,7 +6,8 @@ use std::path::PathBuf;
 
 use crate::atb::compare::{compare, Table};
 use crate::atb::import::import_deck;
-use crate::io::write::{user_path, write_atomic, write_json, RunDir};
+use crate::io::temp_name::user_path;
+use crate::io::write::{write_atomic, write_json, RunDir};
 use crate::plot::{draw, Chart, Line};
 use crate::Result;
 

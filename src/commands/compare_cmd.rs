@@ -85,7 +85,7 @@ pub fn run(a: &CompareArgs) -> Result<()> {
     s.summary.provenance = Some(a.run.provenance(&spec)?);
     let c = compare(&s, window)?;
     let dir = out.path();
-    crate::commands::simulate_cmd::write_outputs(&dir.join("run"), &s)?;
+    crate::outputs::write::write_outputs(&dir.join("run"), &s)?;
     write_json(&dir.join("compare.json"), &c)?;
     write_atomic(&dir.join("errors.csv"), c.csv().as_bytes())?;
     let md = c.markdown();

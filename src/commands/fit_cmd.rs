@@ -8,7 +8,7 @@ use crate::fit::report::FitReport;
 use crate::fit::{fit, FitOptions};
 use crate::io::testdata::{cg_csv, read_csv};
 use crate::io::write::{write_atomic, write_json, RunDir};
-use crate::lumped::params::DampingMode;
+use crate::lumped::model::DampingMode;
 use crate::plot::{draw, Chart, Line};
 use crate::signal::reduce::reduce;
 use crate::units::{INCH, LB_MASS};

@@ -6,7 +6,7 @@ use crate::commands::pulse_input::PulseArgs;
 use crate::io::testdata::cg_csv;
 use crate::io::write::{write_atomic, write_json};
 use crate::lumped::dri;
-use crate::lumped::params::LumpedModel;
+use crate::lumped::model::LumpedModel;
 use crate::lumped::solver::simulate;
 use crate::plot::{draw, Chart, Line};
 use crate::units::{G, INCH};

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 use crate::atb::import::import_deck;
 use crate::io::ron::parse_ron;
-use crate::io::write::user_path;
+use crate::io::temp_name::user_path;
 use crate::paper::pulse::TowerStats;
 use crate::scenario::provenance::Provenance;
 use crate::spec::keys;

@@ -18,7 +18,7 @@ use std::collections::BTreeMap;
 use nalgebra::DMatrix;
 use statrs::distribution::{ContinuousCDF, StudentsT};
 
-use crate::lumped::params::DampingMode;
+use crate::lumped::model::DampingMode;
 use crate::units::{INCH, LBF_PER_IN, LB_MASS};
 use crate::{Error, Result};
 use lm::{jacobian, minimize, sse, LmOptions, Problem};

@@ -3,8 +3,9 @@
 //! campaign, all tests sharing one parameter set.
 
 use crate::fit::lm::Problem;
-use crate::lumped::params::{DampingMode, LumpedModel, Spring};
-use crate::lumped::solver::{check_input, check_resolution, simulate_into, Phases};
+use crate::lumped::model::Phases;
+use crate::lumped::model::{DampingMode, LumpedModel, Spring};
+use crate::lumped::solver::{check_input, check_resolution, simulate_into};
 use crate::{Error, Result};
 
 /// One test prepared for fitting: samples from t = 0 on, in SI.

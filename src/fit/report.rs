@@ -5,7 +5,7 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 
 use crate::fit::problem::ModelKind;
-use crate::lumped::params::{DampingMode, LumpedModel};
+use crate::lumped::model::{DampingMode, LumpedModel};
 
 /// One estimated parameter.
 #[derive(Debug, Clone, Serialize)]

@@ -3,5 +3,6 @@
 
 pub mod input;
 pub mod ron;
+pub mod temp_name;
 pub mod testdata;
 pub mod write;

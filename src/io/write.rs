@@ -11,49 +11,12 @@
 //! Messages name the user's path, never a temporary one ([`user_path`]).
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
 
+use crate::io::temp_name::{parse_temp_name, temp_name, user_path};
 use crate::{Error, Result};
 
 /// Marker file in every output folder egress writes; only such folders (or empty ones) are replaced.
 pub const RUN_MARKER: &str = ".egress-run";
-
-/// Infix of every temporary name: `.<target name>.egress-<pid>-<n>.<kind>`.
-const TEMP_INFIX: &str = ".egress-";
-
-static COUNTER: AtomicU64 = AtomicU64::new(0);
-
-/// A fresh temporary name for `target_name`, unique within this process and across live processes.
-fn temp_name(target_name: &str, kind: &str) -> String {
-    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-    format!(".{target_name}{TEMP_INFIX}{}-{n}.{kind}", std::process::id())
-}
-
-/// `(target name, pid)` if `name` is one of egress's temporary names.
-fn parse_temp_name(name: &str) -> Option<(&str, u32)> {
-    let rest = name.strip_prefix('.')?;
-    let at = rest.rfind(TEMP_INFIX)?;
-    let (target, tail) = (&rest[..at], &rest[at + TEMP_INFIX.len()..]);
-    let (ids, kind) = tail.split_once('.')?;
-    let (pid, n) = ids.split_once('-')?;
-    let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
-    if target.is_empty() || !digits(pid) || !digits(n) || !matches!(kind, "tmp" | "run" | "old") {
-        return None;
-    }
-    Some((target, pid.parse().ok()?))
-}
-
-/// `path` as the user named it: every temporary component is replaced by the name it stands for.
-pub fn user_path(path: &Path) -> String {
-    let mut out = PathBuf::new();
-    for c in path.components() {
-        match c.as_os_str().to_str().and_then(parse_temp_name) {
-            Some((target, _)) => out.push(target),
-            None => out.push(c),
-        }
-    }
-    out.display().to_string()
-}
 
 /// Remove the temporary entries in `dir` left by egress processes that are no longer alive (a run
 /// killed with SIGKILL). Only on Linux, where `/proc` tells whether a process is alive; best effort.

@@ -17,7 +17,8 @@ use nalgebra::Vector3;
 use serde::Serialize;
 
 use crate::lumped::exact::Oscillator;
-use crate::lumped::solver::{check_input, check_resolution, simulate_into, Phases};
+use crate::lumped::model::Phases;
+use crate::lumped::solver::{check_input, check_resolution, simulate_into};
 use crate::units::G;
 use crate::Result;
 

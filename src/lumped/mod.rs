@@ -4,9 +4,11 @@
 
 pub mod dri;
 pub mod exact;
+pub mod model;
 pub mod params;
 pub mod solver;
 
 pub use dri::{dri, multi_axis_dri, Dri, MultiAxisDri};
-pub use params::{DampingMode, LumpedModel, LumpedSpec, Spring, SpringSpec};
+pub use model::{DampingMode, LumpedModel, Spring};
+pub use params::{LumpedSpec, SpringSpec};
 pub use solver::{simulate, Response};

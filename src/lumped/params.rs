@@ -1,5 +1,5 @@
-//! Lumped Dynamic C.G. model parameters: the RON spec (US or SI units at the edge) and the validated
-//! immutable model in SI.
+//! Lumped Dynamic C.G. model parameters: the RON spec (US or SI units at the edge) and its
+//! validation into the immutable model in SI ([`crate::lumped::model`]).
 //!
 //! The seed paper (D'Aulerio, NADC; Figure 10/11) models the occupant C.G. relative to the seat as a
 //! mass on a spring-damper: `d'' + 2 c w0 d' + w0^2 d = A(t)`, `w0^2 = k/m`, with `d` the compression
@@ -10,34 +10,9 @@
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
+use crate::lumped::model::{DampingMode, LumpedModel, Spring};
 use crate::units::{INCH, LBF_PER_IN, LB_MASS};
 use crate::{Error, Result};
-
-/// How the damping ratio applies to the two phases of the bilinear spring.
-///
-/// The paper says only that "the same damping coefficient was used for both phases", and its Table 2
-/// gives one `c` as a fraction of critical damping. egress's default, [`DampingMode::RatioEachPhase`],
-/// reads that as the same *fraction of critical* in each phase (physical damping `b_i = 2 c sqrt(k_i m)`
-/// changes at `Dbot`). [`DampingMode::OneCoefficient`] keeps one physical coefficient
-/// `b = 2 c sqrt(k1 m)` for both phases. For the linear model both are identical.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-pub enum DampingMode {
-    /// The damping ratio is a fraction of critical damping of each phase (default).
-    #[default]
-    RatioEachPhase,
-    /// One physical damping coefficient `b = 2 c sqrt(k1 m)` [N s/m] for both phases.
-    OneCoefficient,
-}
-
-impl DampingMode {
-    /// Name used in files and JSON.
-    pub fn name(self) -> &'static str {
-        match self {
-            DampingMode::RatioEachPhase => "RatioEachPhase",
-            DampingMode::OneCoefficient => "OneCoefficient",
-        }
-    }
-}
 
 /// Spring of the lumped model as written in a parameter file: exactly one unit of each quantity.
 #[derive(Debug, Clone, Deserialize, Serialize)]
@@ -100,38 +75,6 @@ pub struct LumpedSpec {
     pub damping: DampingMode,
 }
 
-/// Validated spring law in SI.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub enum Spring {
-    /// Linear spring of stiffness `k` [N/m].
-    Linear {
-        /// Stiffness [N/m], > 0.
-        k: f64,
-    },
-    /// Bilinear spring: `k1` [N/m] for compression up to `dbot` \[m\], `k2` [N/m] beyond.
-    Bilinear {
-        /// Stiffness before bottoming [N/m], > 0.
-        k1: f64,
-        /// Stiffness after bottoming [N/m], > 0.
-        k2: f64,
-        /// Bottoming distance \[m\], compression from the pre-pulse (t = 0) position, > 0.
-        dbot: f64,
-    },
-}
-
-/// The validated, immutable lumped model in SI.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct LumpedModel {
-    /// Occupant mass \[kg\], > 0.
-    pub mass_kg: f64,
-    /// The spring.
-    pub spring: Spring,
-    /// Damping ratio, a fraction of critical damping [-], >= 0.
-    pub damping_ratio: f64,
-    /// How the damping ratio applies to the bilinear phases.
-    pub damping: DampingMode,
-}
-
 fn one_of(
     src: &str,
     field_a: &str,
@@ -190,7 +133,7 @@ impl LumpedModel {
         let model = LumpedModel { mass_kg, spring, damping_ratio, damping };
         // Finite, positive values can still overflow or underflow the solver's coefficients (a mass
         // of 1e-320 kg makes k/m infinite): check the coefficients the solver will use.
-        let ph = crate::lumped::solver::Phases::of(&model);
+        let ph = crate::lumped::model::Phases::of(&model);
         let phases = std::iter::once((ph.p1, 0.0)).chain(ph.p2);
         for (i, (osc, offset)) in phases.enumerate() {
             let k = if i == 0 { "k1_N_per_m" } else { "k2_N_per_m" };

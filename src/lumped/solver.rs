@@ -11,7 +11,7 @@
 //! rejected with an error.
 
 use crate::lumped::exact::{Oscillator, Transition};
-use crate::lumped::params::{DampingMode, LumpedModel, Spring};
+use crate::lumped::model::{LumpedModel, Phases};
 use crate::{Error, Result};
 
 /// Time history of the lumped model's response at the input sample times.
@@ -24,50 +24,6 @@ pub struct Response {
     pub cg_disp_m: Vec<f64>,
     /// Rate of `cg_disp` [m/s], same axis and sign.
     pub cg_vel_m_per_s: Vec<f64>,
-}
-
-/// The two linear phases of a model, precomputed.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Phases {
-    /// Pre-bottoming phase (or the only phase of the linear model).
-    pub p1: Oscillator,
-    /// Bottomed phase, with its constant forcing offset `(w2_2 - w2_1) dbot` [m/s^2].
-    pub p2: Option<(Oscillator, f64)>,
-    /// Bottoming compression [m] (infinite for the linear model).
-    pub dbot: f64,
-}
-
-impl Phases {
-    pub(crate) fn of(model: &LumpedModel) -> Phases {
-        let m = model.mass_kg;
-        let z = model.damping_ratio;
-        match model.spring {
-            Spring::Linear { k } => {
-                let w2 = k / m;
-                Phases { p1: Oscillator { c: 2.0 * z * w2.sqrt(), w2 }, p2: None, dbot: f64::INFINITY }
-            }
-            Spring::Bilinear { k1, k2, dbot } => {
-                let w21 = k1 / m;
-                let w22 = k2 / m;
-                let c1 = 2.0 * z * w21.sqrt();
-                let c2 = match model.damping {
-                    DampingMode::RatioEachPhase => 2.0 * z * w22.sqrt(),
-                    DampingMode::OneCoefficient => c1,
-                };
-                Phases {
-                    p1: Oscillator { c: c1, w2: w21 },
-                    p2: Some((Oscillator { c: c2, w2: w22 }, (w22 - w21) * dbot)),
-                    dbot,
-                }
-            }
-        }
-    }
-
-    /// Largest phase natural frequency [rad/s].
-    pub(crate) fn w_max(&self) -> f64 {
-        let w = self.p1.w2.sqrt();
-        self.p2.map_or(w, |(p, _)| w.max(p.w2.sqrt()))
-    }
 }
 
 /// Mutable stepping state: compression `x` [m], its rate `v` [m/s], and the phase.

@@ -274,7 +274,7 @@ pub struct Plane {
     /// Unit normal `(P2 - P1) x (P3 - P1)`, pointing to the contact side.
     pub normal: Unit<Vector3<f64>>,
     /// The role the seat file gives the plane; `None`: derived ([`crate::model::role::plane_roles`]).
-    pub role: Option<crate::model::role::PlaneRole>,
+    pub role: Option<crate::spec::choice::PlaneRole>,
 }
 
 /// An extra contact ellipsoid attached to a named segment.

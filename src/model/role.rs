@@ -20,44 +20,10 @@
 //! "RUDDER PEDALS" floor); `tests/seat_schema.rs` checks that. A role given in the file wins.
 
 use nalgebra::Vector3;
-use serde::{Deserialize, Serialize};
 
 use crate::model::body::{Plane, PlaneOwner, Seat};
+use crate::spec::choice::PlaneRole;
 use crate::units::INCH;
-
-/// The role of a seat plane.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
-pub enum PlaneRole {
-    /// The seat pan: what the pelvis and thighs sit on (the planes `cushion_scale` acts on).
-    Cushion,
-    /// The seat back.
-    Back,
-    /// The head pad (head rest) on the back.
-    HeadPad,
-    /// A side panel (thighs, arms).
-    Side,
-    /// The panel below the pan's front edge (calves).
-    Front,
-    /// What the feet stand on: floor, rudder pedals.
-    Floor,
-    /// Anything else (canopy, firewall, rails, wind planes).
-    Other,
-}
-
-impl PlaneRole {
-    /// The role as written in tables (`cushion`, `back`, `head pad`, ...).
-    pub fn label(self) -> &'static str {
-        match self {
-            PlaneRole::Cushion => "cushion",
-            PlaneRole::Back => "back",
-            PlaneRole::HeadPad => "head pad",
-            PlaneRole::Side => "side",
-            PlaneRole::Front => "front",
-            PlaneRole::Floor => "floor",
-            PlaneRole::Other => "other",
-        }
-    }
-}
 
 /// A plane's role and whether the seat file gave it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -24,7 +24,8 @@
 use nalgebra::{Matrix2, Rotation3, Vector2, Vector3};
 
 use crate::model::body::{Plane, Seat};
-use crate::model::role::{plane_roles, PlaneRole};
+use crate::model::role::plane_roles;
+use crate::spec::choice::PlaneRole;
 use crate::{Error, Result};
 
 /// The seat's back and pan as first-class parameters.

@@ -194,7 +194,7 @@ pub fn seat_report(seat: &Seat, src: &str) -> SeatReport {
     let cushion: BTreeSet<usize> = seat
         .plane_contacts
         .iter()
-        .filter(|c| roles[c.plane].role == crate::model::role::PlaneRole::Cushion)
+        .filter(|c| roles[c.plane].role == crate::spec::choice::PlaneRole::Cushion)
         .map(|c| law_functions(&c.law)[0].1)
         .collect();
     for &i in &cushion {
@@ -203,7 +203,7 @@ pub fn seat_report(seat: &Seat, src: &str) -> SeatReport {
             .iter()
             .enumerate()
             .filter(|(k, p)| {
-                roles[*k].role != crate::model::role::PlaneRole::Cushion && planes_of[i].contains(&p.id)
+                roles[*k].role != crate::spec::choice::PlaneRole::Cushion && planes_of[i].contains(&p.id)
             })
             .map(|(k, p)| format!("{} ({})", p.id, roles[k].role.label()))
             .collect();

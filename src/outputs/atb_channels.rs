@@ -5,7 +5,7 @@
 
 use crate::outputs::channels::Channel;
 use crate::outputs::loads::{body_accel, joint_load};
-use crate::outputs::simulate::Simulation;
+use crate::outputs::simulation::Simulation;
 use crate::units::G;
 use crate::Result;
 

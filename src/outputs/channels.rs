@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 use serde::Serialize;
 
 use crate::outputs::loadcell::{filter_vectors, LoadCell};
-use crate::outputs::simulate::Simulation;
+use crate::outputs::simulation::Simulation;
 use crate::signal::cfc::{cfc_filter, check_sample_rate, Cfc};
 use crate::units::G;
 use crate::{Error, Result};

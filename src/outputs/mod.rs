@@ -8,3 +8,5 @@ pub mod loadcell;
 pub mod loads;
 pub mod seat_plot;
 pub mod simulate;
+pub mod simulation;
+pub mod write;

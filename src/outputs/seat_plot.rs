@@ -10,8 +10,9 @@ use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 use plotters::prelude::*;
 
 use crate::model::assembly::BeltPointDesc;
-use crate::model::role::{plane_roles, PlaneRole};
+use crate::model::role::plane_roles;
 use crate::scenario::build::Scenario;
+use crate::spec::choice::PlaneRole;
 use crate::units::INCH;
 use crate::{Error, Result};
 

@@ -1,7 +1,7 @@
 //! The paper's tables, compiled in from `validation/paper/` so the reproduction runs with no files on
 //! disk. Table 1: NADC ejection-tower tests (legible OCR rows); Table 2: fitted parameter sets.
 
-use crate::lumped::params::LumpedModel;
+use crate::lumped::model::LumpedModel;
 use crate::paper::pulse::TowerStats;
 use crate::units::INCH;
 use crate::{Error, Result};

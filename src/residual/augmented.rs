@@ -3,7 +3,7 @@
 //! exact solver assumes), with `n_sub` equal sub-steps per sample so that `h_sub * w_max <= 0.1`.
 //!
 //! Equations (compression `x` = -cg_disp, `v = x'`, `A` seat acceleration, `w1`, `w2b` the two
-//! spring phases, `c(x)` the phase damping of [`crate::lumped::params::DampingMode`]):
+//! spring phases, `c(x)` the phase damping of [`crate::lumped::model::DampingMode`]):
 //!
 //! ```text
 //! F   = s(x) + c(x) v + w1^2 beta x^3/d_ref^2 + w1^2 h min(0, x - x_max) + w1^2 k_m z + q v|v|
@@ -17,8 +17,9 @@
 //! checked in `tests/residual_loop.rs` (the bilinear kink is not located, so the error is O(h^2) per
 //! crossing rather than round-off).
 
-use crate::lumped::params::{DampingMode, LumpedModel, Spring};
-use crate::lumped::solver::{simulate_into as simulate_exact, Phases};
+use crate::lumped::model::Phases;
+use crate::lumped::model::{DampingMode, LumpedModel, Spring};
+use crate::lumped::solver::simulate_into as simulate_exact;
 use crate::residual::effects::{Effect, COULOMB_VEPS, STIFFENING_DREF_M};
 
 /// Shared physical effect parameters (None = absent).

@@ -25,8 +25,8 @@ use nalgebra::DMatrix;
 use serde::Serialize;
 
 use crate::lumped::exact::Oscillator;
-use crate::lumped::params::LumpedModel;
-use crate::lumped::solver::Phases;
+use crate::lumped::model::LumpedModel;
+use crate::lumped::model::Phases;
 use crate::{Error, Result};
 
 /// How the model propagates seat-channel noise (the `H` of `int int n_s - H n_s`).

@@ -25,7 +25,7 @@ use serde::Serialize;
 
 use crate::io::testdata::TestRecord;
 use crate::lumped::exact::Oscillator;
-use crate::lumped::params::{DampingMode, LumpedModel, Spring};
+use crate::lumped::model::{DampingMode, LumpedModel, Spring};
 use crate::residual::augmented::{AugmentedModel, PhysParams};
 use crate::residual::effects::Effect;
 use crate::units::{G, INCH, LBF_PER_IN, LB_MASS};

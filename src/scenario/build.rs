@@ -40,10 +40,10 @@ use crate::model::body::{Wind, WindLaw};
 use crate::model::ground::{GroundFrame, PlaneFrame};
 use crate::model::load::{builtin_occupant, builtin_seat, load_occupant, load_seat};
 use crate::model::pulse::Pulse;
-use crate::model::role::PlaneRole;
 use crate::model::seat_motion::LinearFrame;
 use crate::model::seat_motion::SeatMotion;
 use crate::spec::body::{MotionReferenceSpec, TableInterpolationSpec};
+use crate::spec::choice::PlaneRole;
 use crate::spec::scenario::{
     CardCReading, ContactPoint, JointNeutral, Method, PlaneEdges, PulseChoice, ScenarioSpec,
 };

@@ -46,7 +46,11 @@ pub fn input_file(role: &str, path: &Path) -> Result<InputFile> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
     // a file egress wrote into a run's staging folder (an ATB deck's imported occupant) is named
     // by where it ends up, not by the temporary folder
-    Ok(InputFile { role: role.into(), path: crate::io::write::user_path(path), sha256: sha256_hex(&bytes) })
+    Ok(InputFile {
+        role: role.into(),
+        path: crate::io::temp_name::user_path(path),
+        sha256: sha256_hex(&bytes),
+    })
 }
 
 /// The occupant or seat `name` (a built-in name or a file path) as an input of `role`.

@@ -340,7 +340,7 @@ pub struct PlaneSpec {
     /// What the plane is for (`Cushion`, `Back`, `HeadPad`, `Side`, `Front`, `Floor`, `Other`);
     /// absent: derived from the owner and geometry by the rules of [`crate::model::role`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub role: Option<crate::model::role::PlaneRole>,
+    pub role: Option<crate::spec::choice::PlaneRole>,
 }
 
 /// An extra contact ellipsoid (ATB card D.5).

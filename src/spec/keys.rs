@@ -519,3 +519,11 @@ pub fn markdown_table() -> String {
     }
     s
 }
+
+impl ScenarioSpec {
+    /// Apply one `key=value` override (`--set`): the keys, their values and meanings are the
+    /// registry [`KEYS`] (`egress simulate --help` and the README list them from it).
+    pub fn set(&mut self, kv: &str) -> Result<()> {
+        apply(self, kv)
+    }
+}

@@ -3,5 +3,6 @@
 //! unless its field name says so; `model` converts.
 
 pub mod body;
+pub mod choice;
 pub mod keys;
 pub mod scenario;

@@ -255,12 +255,6 @@ impl ScenarioSpec {
         }
     }
 
-    /// Apply one `key=value` override (`--set`): the keys, their values and meanings are the
-    /// registry [`crate::spec::keys::KEYS`] (`egress simulate --help` and the README list them from it).
-    pub fn set(&mut self, kv: &str) -> Result<()> {
-        crate::spec::keys::apply(self, kv)
-    }
-
     /// Check the numeric options; `src` names the scenario in errors.
     pub fn validate(&self, src: &str) -> Result<()> {
         let pos = |f: &str, v: f64| {

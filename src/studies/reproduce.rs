@@ -9,7 +9,7 @@ use serde::Serialize;
 use crate::io::testdata::cg_csv;
 use crate::io::write::{write_atomic, write_json};
 use crate::lumped::dri;
-use crate::lumped::params::LumpedModel;
+use crate::lumped::model::LumpedModel;
 use crate::lumped::solver::simulate;
 use crate::paper::data::{table1, table2, Table1Row, Table2Case};
 use crate::plot::{draw, Chart, Line};

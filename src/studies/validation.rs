@@ -90,7 +90,7 @@ pub struct Report {
 fn simulate_allowing_unsettled(
     spec: &ScenarioSpec,
     label: &str,
-) -> Result<crate::outputs::simulate::Simulation> {
+) -> Result<crate::outputs::simulation::Simulation> {
     let mut s = spec.clone();
     s.allow_unsettled = true;
     simulate(&s, label)

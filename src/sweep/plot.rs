@@ -5,7 +5,7 @@
 
 use std::path::Path;
 
-use crate::lumped::params::Spring;
+use crate::lumped::model::Spring;
 use crate::paper::data::table2;
 use crate::plot::{draw, Chart, Line};
 use crate::units::LBF_PER_IN;
@@ -38,7 +38,8 @@ fn column(
 /// one row per run) into `path`.
 pub fn draw_summary(summary: &str, path: &Path) -> Result<()> {
     let body: String = summary.lines().filter(|l| !l.starts_with('#')).map(|l| format!("{l}\n")).collect();
-    let bad = |e: csv::Error| Error::invalid(crate::io::write::user_path(path), "summary.csv", e.to_string());
+    let bad =
+        |e: csv::Error| Error::invalid(crate::io::temp_name::user_path(path), "summary.csv", e.to_string());
     let mut r = csv::ReaderBuilder::new().from_reader(body.as_bytes());
     let header = r.headers().map_err(bad)?.clone();
     let rows = r.records().collect::<std::result::Result<Vec<_>, _>>().map_err(bad)?;

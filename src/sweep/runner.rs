@@ -16,9 +16,9 @@ use std::time::Instant;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::commands::simulate_cmd::write_outputs;
 use crate::io::write::write_atomic;
 use crate::outputs::simulate::simulate_settled;
+use crate::outputs::write::write_outputs;
 use crate::scenario::build::build;
 use crate::scenario::provenance::Provenance;
 use crate::scenario::settle::{settle_key, settle_with, Relaxation, Settled};

@@ -9,7 +9,7 @@ use crate::fit::problem::{FitSeries, ModelKind};
 use crate::fit::report::FitReport;
 use crate::fit::{fit, FitOptions};
 use crate::outputs::simulate::peak;
-use crate::outputs::simulate::Simulation;
+use crate::outputs::simulation::Simulation;
 use crate::studies::compare::FitWindow;
 use crate::sweep::design::Run;
 use crate::{Error, Result};

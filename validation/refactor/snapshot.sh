@@ -43,7 +43,7 @@ run merge "$EG" merge "$OUT/shard-1" "$OUT/shard-2" --out "$OUT/merged"
 run compare_aces2 "$EG" compare --out "$OUT/compare_aces2"
 run tower_loop "$EG" tower-loop --out "$OUT/tower_loop"
 run paper "$EG" paper --out "$OUT/paper" --no-curves
-run synth "$EG" synth --bench --out "$OUT/synth"
+run synth "$EG" synth --effect stiffening --out "$OUT/synth"
 run occupant "$EG" occupant --sex female --percentile 5 --out "$OUT/female-5.ron"
 run dri "$EG" dri --tower 15.5,45.5,0.170,0.169
 run lumped "$EG" lumped validation/paper/table2/sim-A4KPAQD-linear.ron --tower 15.5,45.5,0.170,0.169 --csv "$OUT/lumped.csv"

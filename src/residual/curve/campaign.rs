@@ -7,8 +7,8 @@ use rayon::prelude::*;
 
 use crate::fit::lm::{jacobian, minimize, LmOptions, Problem};
 use crate::fit::problem::ModelKind;
-use crate::lumped::params::{DampingMode, LumpedModel, Spring};
-use crate::lumped::solver::Phases;
+use crate::lumped::model::Phases;
+use crate::lumped::model::{DampingMode, LumpedModel, Spring};
 use crate::residual::augmented::{AugmentedModel, PhysParams};
 use crate::residual::effects::Effect;
 use crate::residual::noise::{NoiseParams, SeatResponse, Whitener};

@@ -29,7 +29,7 @@ use summary::{dmax_of, full_uses, parameters, summary};
 
 use crate::fit::problem::FitSeries;
 use crate::fit::{fit, FitOptions};
-use crate::lumped::params::Spring;
+use crate::lumped::model::Spring;
 use crate::residual::augmented::AugmentedModel;
 use crate::residual::select::driver::{forward_select, DriverOptions, HeldoutBudget, RecordOrder};
 use crate::residual::select::verdict::Verdict;

@@ -3,7 +3,7 @@
 use serde::Serialize;
 
 use crate::fit::problem::ModelKind;
-use crate::lumped::params::LumpedModel;
+use crate::lumped::model::LumpedModel;
 use crate::paper::data::{table1, table2};
 use crate::residual::effects::Effect;
 use crate::residual::gates::GateConfig;

@@ -38,6 +38,7 @@
 //! (feature fits, predictions, Wald), `heldout.rs`, `problem.rs`, `report.rs`, `onset.rs`.
 
 mod data;
+mod errors;
 mod features;
 mod fit;
 mod heldout;
@@ -47,20 +48,22 @@ mod report;
 mod spec;
 
 pub use data::{rows, rows_with_onset, TowerOptions, TowerRow, FEATURES};
+pub use errors::TowerErrors;
 pub use features::{curve, features};
 pub use fit::predictions;
 pub use heldout::HeldOutFeatures;
 pub use onset::{onset_reference, OnsetReference};
 pub use report::{
-    FeatureMiss, TowerCandidate, TowerErrors, TowerHeldOutSummary, TowerParams, TowerReport, TowerRowReport,
+    FeatureMiss, TowerCandidate, TowerHeldOutSummary, TowerParams, TowerReport, TowerRowReport,
 };
 pub use spec::{DeclaredRefit, TowerFit, TowerSpec};
 
 use data::RESOLUTION;
+use errors::errors;
 use fit::{fit_spec, weighted_residuals};
 use heldout::heldout;
 use problem::TowerProblem;
-use report::{errors, median};
+use report::median;
 
 use crate::residual::select::driver::{forward_select, DriverOptions, HeldoutBudget, RecordOrder};
 use crate::residual::select::verdict::Verdict;

@@ -3,8 +3,8 @@
 use serde::Serialize;
 
 use crate::residual::tower::data::{rows_with_onset, TowerOptions, TowerRow};
+use crate::residual::tower::errors::{errors, TowerErrors};
 use crate::residual::tower::fit::predictions;
-use crate::residual::tower::report::{errors, TowerErrors};
 use crate::residual::tower::spec::TowerFit;
 use crate::{Error, Result};
 

@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-use crate::lumped::params::Spring;
+use crate::lumped::model::Spring;
 use crate::residual::augmented::{AugmentedModel, PhysParams};
 use crate::residual::effects::Effect;
 use crate::residual::select::layout::{BlockOwner, ParamLayout};

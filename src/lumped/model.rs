@@ -1,0 +1,112 @@
+//! The validated, immutable lumped Dynamic C.G. model in SI (the seed paper's Figure 10/11), and its
+//! two linear phases precomputed for the exact solver. Built from a parameter file by
+//! [`crate::lumped::params`].
+//!
+//! `d'' + 2 c w0 d' + w0^2 d = A(t)`, `w0^2 = k/m`, with `d` the compression (C.G. toward the seat
+//! pan) and `A` the seat acceleration; bilinear: `k1` up to `Dbot`, `k2` beyond.
+
+use serde::{Deserialize, Serialize};
+
+use crate::lumped::exact::Oscillator;
+
+/// How the damping ratio applies to the two phases of the bilinear spring.
+///
+/// The paper says only that "the same damping coefficient was used for both phases", and its Table 2
+/// gives one `c` as a fraction of critical damping. egress's default, [`DampingMode::RatioEachPhase`],
+/// reads that as the same *fraction of critical* in each phase (physical damping `b_i = 2 c sqrt(k_i m)`
+/// changes at `Dbot`). [`DampingMode::OneCoefficient`] keeps one physical coefficient
+/// `b = 2 c sqrt(k1 m)` for both phases. For the linear model both are identical.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum DampingMode {
+    /// The damping ratio is a fraction of critical damping of each phase (default).
+    #[default]
+    RatioEachPhase,
+    /// One physical damping coefficient `b = 2 c sqrt(k1 m)` [N s/m] for both phases.
+    OneCoefficient,
+}
+
+impl DampingMode {
+    /// Name used in files and JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            DampingMode::RatioEachPhase => "RatioEachPhase",
+            DampingMode::OneCoefficient => "OneCoefficient",
+        }
+    }
+}
+
+/// Validated spring law in SI.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub enum Spring {
+    /// Linear spring of stiffness `k` [N/m].
+    Linear {
+        /// Stiffness [N/m], > 0.
+        k: f64,
+    },
+    /// Bilinear spring: `k1` [N/m] for compression up to `dbot` \[m\], `k2` [N/m] beyond.
+    Bilinear {
+        /// Stiffness before bottoming [N/m], > 0.
+        k1: f64,
+        /// Stiffness after bottoming [N/m], > 0.
+        k2: f64,
+        /// Bottoming distance \[m\], compression from the pre-pulse (t = 0) position, > 0.
+        dbot: f64,
+    },
+}
+
+/// The validated, immutable lumped model in SI.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LumpedModel {
+    /// Occupant mass \[kg\], > 0.
+    pub mass_kg: f64,
+    /// The spring.
+    pub spring: Spring,
+    /// Damping ratio, a fraction of critical damping [-], >= 0.
+    pub damping_ratio: f64,
+    /// How the damping ratio applies to the bilinear phases.
+    pub damping: DampingMode,
+}
+
+/// The two linear phases of a model, precomputed.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Phases {
+    /// Pre-bottoming phase (or the only phase of the linear model).
+    pub p1: Oscillator,
+    /// Bottomed phase, with its constant forcing offset `(w2_2 - w2_1) dbot` [m/s^2].
+    pub p2: Option<(Oscillator, f64)>,
+    /// Bottoming compression [m] (infinite for the linear model).
+    pub dbot: f64,
+}
+
+impl Phases {
+    pub(crate) fn of(model: &LumpedModel) -> Phases {
+        let m = model.mass_kg;
+        let z = model.damping_ratio;
+        match model.spring {
+            Spring::Linear { k } => {
+                let w2 = k / m;
+                Phases { p1: Oscillator { c: 2.0 * z * w2.sqrt(), w2 }, p2: None, dbot: f64::INFINITY }
+            }
+            Spring::Bilinear { k1, k2, dbot } => {
+                let w21 = k1 / m;
+                let w22 = k2 / m;
+                let c1 = 2.0 * z * w21.sqrt();
+                let c2 = match model.damping {
+                    DampingMode::RatioEachPhase => 2.0 * z * w22.sqrt(),
+                    DampingMode::OneCoefficient => c1,
+                };
+                Phases {
+                    p1: Oscillator { c: c1, w2: w21 },
+                    p2: Some((Oscillator { c: c2, w2: w22 }, (w22 - w21) * dbot)),
+                    dbot,
+                }
+            }
+        }
+    }
+
+    /// Largest phase natural frequency [rad/s].
+    pub(crate) fn w_max(&self) -> f64 {
+        let w = self.p1.w2.sqrt();
+        self.p2.map_or(w, |(p, _)| w.max(p.w2.sqrt()))
+    }
+}
