@@ -8,7 +8,7 @@ use egress::lumped::solver::simulate;
 use egress::paper::pulse::TowerStats;
 use egress::residual::augmented::AugmentedModel;
 use egress::residual::bench::{
-    archive_bench, archive_config, archive_options, bench_config, bench_options, scenario, Scenario,
+    archive_bench, archive_config, archive_options, bench_config, bench_options, scenario, BenchScenario,
 };
 use egress::residual::curve::options::LoopOptions;
 use egress::residual::curve::{prepare, run_loop};
@@ -16,7 +16,7 @@ use egress::residual::noise::NoiseParams;
 use egress::residual::synth::{generate, truth_model, SynthConfig, OUT_OF_LIBRARY};
 use egress::units::{G, INCH, LBF_PER_IN, LB_MASS};
 
-fn report(s: &Scenario) {
+fn report(s: &BenchScenario) {
     eprintln!(
         "{:<18} seeds {:>3} any {:>3} identified {:>3} halved {:>3} median reduction {:.2} unexplained/ambiguous {:>3} raising {:>2} confident raising {:>2} clean {:>3} truth: halved {:>3} median reduction {:.2} noise-free record: halved {:>3} median reduction {:.2}",
         s.effect, s.seeds, s.any_accepted, s.identified, s.identified_heldout_halved, s.median_heldout_reduction, s.unexplained_or_ambiguous, s.accepted_raising_heldout, s.confident_raising_heldout, s.verdict_clean, s.identified_truth_halved, s.median_truth_reduction, s.identified_noisefree_halved, s.median_noisefree_reduction
@@ -35,7 +35,7 @@ fn clean_false_positive_rate() {
     assert!(s.verdict_clean >= 36, "clean verdicts {} of {}", s.verdict_clean, s.seeds);
 }
 
-fn identified(effect: &str, seeds: u64, min_ident: usize) -> Scenario {
+fn identified(effect: &str, seeds: u64, min_ident: usize) -> BenchScenario {
     let s = scenario(&bench_config(), Some(effect), 1000..1000 + seeds, &bench_options()).unwrap();
     report(&s);
     let mut floor: Vec<f64> = s.outcomes.iter().map(|o| o.noise_floor_m).collect();
@@ -492,7 +492,7 @@ fn linear_baseline_finds_bottoming() {
     );
 }
 
-fn archive_row(s: &Scenario) -> String {
+fn archive_row(s: &BenchScenario) -> String {
     let lb = s.outcomes.iter().filter(|x| x.baseline_diag[0] < 0.01).count();
     let w = s.outcomes.iter().map(|x| x.baseline_diag[2]).sum::<f64>() / s.seeds.max(1) as f64;
     let secondary = s.outcomes.iter().filter(|x| x.accepted.len() > 1).count();

@@ -148,7 +148,7 @@ pub struct CgPathDiff {
 
 /// A run against a reference.
 #[derive(Debug, Clone, Serialize)]
-pub struct Comparison {
+pub struct ChannelComparison {
     /// Run source.
     pub run: String,
     /// Reference source.
@@ -165,7 +165,7 @@ pub struct Comparison {
 
 /// Compare `run` with `reference`: an input error when they have no common time window, no
 /// reference sample in it, or no channel in common.
-pub fn compare(run: &Table, reference: &Table) -> Result<Comparison> {
+pub fn compare(run: &Table, reference: &Table) -> Result<ChannelComparison> {
     let (tr, tf) = (run.time(), reference.time());
     let (t0, t1) = (tr[0].max(tf[0]), tr[tr.len() - 1].min(tf[tf.len() - 1]));
     if !(t1 > t0) {
@@ -249,7 +249,7 @@ pub fn compare(run: &Table, reference: &Table) -> Result<Comparison> {
             ),
         ));
     }
-    Ok(Comparison {
+    Ok(ChannelComparison {
         run: run.source.clone(),
         reference: reference.source.clone(),
         window_s: (t0, t1),
@@ -259,7 +259,7 @@ pub fn compare(run: &Table, reference: &Table) -> Result<Comparison> {
     })
 }
 
-impl Comparison {
+impl ChannelComparison {
     /// The comparison as a Markdown table (`label_run` and `label_ref` name the two sides).
     pub fn markdown(&self, label_run: &str, label_ref: &str) -> String {
         let mut s = format!(

@@ -24,7 +24,7 @@ pub enum AtbCommand {
     /// Import an ATB deck (`.lin`): write `occupant.ron`, `seat.ron` and `scenario.ron`.
     Import(ImportArgs),
     /// Compare a run with a reference run: RMS difference as % of peak, peaks, overlays.
-    Compare(CompareArgs),
+    Compare(AtbCompareArgs),
 }
 
 /// Arguments of `egress atb import`.
@@ -48,7 +48,7 @@ pub struct ImportArgs {
 #[command(
     after_help = "Examples:\n  egress simulate --occupant atb-95m --seat aces2 --no-settle --out out/aces2\n  egress atb compare out/aces2 validation/atb/reference/base.csv --out out/aces2-vs-atb"
 )]
-pub struct CompareArgs {
+pub struct AtbCompareArgs {
     /// The run: a `simulate` output folder (its `atb_channels.csv`) or a CSV with `time[s]`.
     pub run: PathBuf,
     /// The reference: a folder with `atb_channels.csv` or a CSV with the same column names.
@@ -97,7 +97,7 @@ fn run_import(a: &ImportArgs) -> Result<()> {
     Ok(())
 }
 
-fn run_compare(a: &CompareArgs) -> Result<()> {
+fn run_compare(a: &AtbCompareArgs) -> Result<()> {
     let run = Table::read(&a.run)?;
     let reference = Table::read(&a.reference)?;
     let cmp = compare(&run, &reference)?;

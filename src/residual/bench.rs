@@ -107,7 +107,7 @@ fn noise_free_records(cfg: &SynthConfig, noisy: &[Prepared], o: &LoopOptions) ->
 
 /// Aggregated numbers of one scenario.
 #[derive(Debug, Clone, Serialize)]
-pub struct Scenario {
+pub struct BenchScenario {
     /// Injected effect (`none`, an effect name or the out-of-library name).
     pub effect: String,
     /// Seeds run.
@@ -148,7 +148,7 @@ pub fn scenario(
     effect: Option<&str>,
     seeds: std::ops::Range<u64>,
     o: &LoopOptions,
-) -> Result<Scenario> {
+) -> Result<BenchScenario> {
     let outcomes: Vec<SeedOutcome> = seeds
         .into_par_iter()
         .map(|seed| {
@@ -197,7 +197,7 @@ pub fn scenario(
         v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
     };
     let count = |f: &dyn Fn(&SeedOutcome) -> bool| outcomes.iter().filter(|s| f(s)).count();
-    Ok(Scenario {
+    Ok(BenchScenario {
         effect: name,
         seeds: outcomes.len(),
         any_accepted: count(&|s| !s.accepted.is_empty() || !s.ambiguous.is_empty()),
@@ -239,7 +239,7 @@ pub fn bench_options() -> LoopOptions {
 
 /// Every scenario of the acceptance bench: clean (`clean_seeds`), each library effect and the
 /// out-of-library effect (`effect_seeds`).
-pub fn full_bench(clean_seeds: u64, effect_seeds: u64) -> Result<Vec<Scenario>> {
+pub fn full_bench(clean_seeds: u64, effect_seeds: u64) -> Result<Vec<BenchScenario>> {
     let base = bench_config();
     let o = bench_options();
     let mut out = vec![scenario(&base, None, 0..clean_seeds, &o)?];
@@ -279,7 +279,7 @@ pub fn archive_options(effect: Option<&str>) -> LoopOptions {
 
 /// Every scenario of the archive bench: clean (`clean_seeds`, seeds 0..) and each of
 /// [`ARCHIVE_EFFECTS`] (`effect_seeds`, seeds 1000..).
-pub fn archive_bench(clean_seeds: u64, effect_seeds: u64) -> Result<Vec<Scenario>> {
+pub fn archive_bench(clean_seeds: u64, effect_seeds: u64) -> Result<Vec<BenchScenario>> {
     let base = archive_config();
     let mut out = vec![scenario(&base, None, 0..clean_seeds, &archive_options(None))?];
     for e in ARCHIVE_EFFECTS {

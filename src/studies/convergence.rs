@@ -34,7 +34,7 @@ pub struct ConvergenceRun {
 
 /// A comparison of two runs.
 #[derive(Debug, Clone, Serialize)]
-pub struct Comparison {
+pub struct ConvergencePair {
     /// What is compared.
     pub label: String,
     /// Relative change of the peak 3-D C.G. excursion [-].
@@ -51,7 +51,7 @@ pub struct Convergence {
     /// The runs.
     pub runs: Vec<ConvergenceRun>,
     /// dt vs dt/2 (impulse), and impulse at dt vs multibody at dt/4.
-    pub comparisons: Vec<Comparison>,
+    pub comparisons: Vec<ConvergencePair>,
 }
 
 /// Times [s], C.G. displacement from t = 0 (seat frame) [m], wall time [s], steps.
@@ -85,11 +85,11 @@ fn excursion(c: &Curve) -> f64 {
     c.1.iter().fold(0.0f64, |m, x| m.max(x.norm()))
 }
 
-fn compare(label: &str, a: &Curve, b: &Curve) -> Comparison {
+fn compare(label: &str, a: &Curve, b: &Curve) -> ConvergencePair {
     let (pa, pb) = (excursion(a), excursion(b));
     let n = a.0.len();
     let ss: f64 = a.0.iter().zip(&a.1).map(|(&t, d)| (d - at(&b.0, &b.1, t)).norm_squared()).sum();
-    Comparison {
+    ConvergencePair {
         label: label.into(),
         peak_change: (pa - pb).abs() / pb,
         rms_of_peak: (ss / n as f64).sqrt() / pb,

@@ -72,7 +72,7 @@ pub struct CaseShape {
 
 /// Summary statistics over the matched rows.
 #[derive(Debug, Clone, Serialize)]
-pub struct Summary {
+pub struct MatchSummary {
     /// Matched rows (test in its Table 2 group).
     pub matched_rows: usize,
     /// Mean |error| of the first-turn time over matched rows \[s\].
@@ -98,8 +98,8 @@ pub struct Reproduction {
     pub rows: Vec<RowResult>,
     /// Human vs dummy shapes on the common pulse (Table 1 row 5843).
     pub shapes: Vec<CaseShape>,
-    /// Summary.
-    pub summary: Summary,
+    /// Summary statistics.
+    pub summary: MatchSummary,
 }
 
 fn corr(a: &[f64], b: &[f64]) -> f64 {
@@ -263,7 +263,7 @@ pub fn run(out_dir: Option<&Path>, write_curves: bool) -> Result<Reproduction> {
         .filter(|r| r.params == "tower-145lb")
         .map(|r| r.model_second.map_or(f64::NAN, |s| s.t_s))
         .collect();
-    let summary = Summary {
+    let summary = MatchSummary {
         matched_rows: matched.len(),
         mean_abs_err_t_first_s: mean_abs(matched.iter().map(|r| r.err_t_first_s)),
         mean_abs_err_d_first_m: mean_abs(matched.iter().map(|r| r.err_d_first_m)),
