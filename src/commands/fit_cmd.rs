@@ -14,24 +14,6 @@ use crate::signal::reduce::reduce;
 use crate::units::{INCH, LB_MASS};
 use crate::{Error, Result};
 
-/// Model choice on the command line.
-#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ModelArg {
-    /// Linear spring-damper (k, c).
-    Linear,
-    /// Bilinear bottoming spring (k1, k2, Dbot, c).
-    Bilinear,
-}
-
-/// Damping interpretation on the command line.
-#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum DampingArg {
-    /// c is the fraction of critical damping of each phase (default).
-    RatioEachPhase,
-    /// One physical damping coefficient b = 2 c sqrt(k1 m) for both phases.
-    OneCoefficient,
-}
-
 /// Occupant mass from the command line.
 #[derive(clap::Args, Debug, Clone)]
 #[group(required = true, multiple = false)]
@@ -69,13 +51,13 @@ pub struct FitArgs {
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
     /// Model to fit.
-    #[arg(long, value_enum, default_value_t = ModelArg::Bilinear)]
-    pub model: ModelArg,
+    #[arg(long, value_enum, default_value_t = ModelKind::Bilinear)]
+    pub model: ModelKind,
     #[command(flatten)]
     pub mass: MassArgs,
     /// How the damping ratio applies to the bilinear phases.
-    #[arg(long, value_enum, default_value_t = DampingArg::RatioEachPhase)]
-    pub damping: DampingArg,
+    #[arg(long, value_enum, default_value_t = DampingMode::RatioEachPhase)]
+    pub damping: DampingMode,
     #[command(flatten)]
     pub reduce: ReduceFlags,
     /// Print the report as one JSON object on stdout (no table).
@@ -195,14 +177,7 @@ pub fn run(a: &FitArgs) -> Result<()> {
     if a.curves.is_some() {
         refuse_duplicate_names(&a.files, &series)?;
     }
-    let kind = match a.model {
-        ModelArg::Linear => ModelKind::Linear,
-        ModelArg::Bilinear => ModelKind::Bilinear,
-    };
-    let damping = match a.damping {
-        DampingArg::RatioEachPhase => DampingMode::RatioEachPhase,
-        DampingArg::OneCoefficient => DampingMode::OneCoefficient,
-    };
+    let (kind, damping) = (a.model, a.damping);
     let rep = fit(&series, mass, kind, &FitOptions { damping, ..FitOptions::default() })?;
     if a.json {
         println!("{}", serde_json::to_string_pretty(&rep).map_err(|e| Error::Numerical(e.to_string()))?);

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use crate::commands::fit_cmd::{print_table, ModelArg};
+use crate::commands::fit_cmd::print_table;
 use crate::commands::scenario_args::{FitWindowArg, RunArgs};
 use crate::fit::problem::{FitSeries, ModelKind};
 use crate::fit::{fit, FitOptions};
@@ -35,7 +35,7 @@ pub struct SimulateArgs {
     pub out: PathBuf,
     /// Fit the lumped model to the resulting C.G. displacement (over `--fit-window`).
     #[arg(long, value_enum)]
-    pub fit: Option<ModelArg>,
+    pub fit: Option<ModelKind>,
     /// The window of `--fit`.
     #[command(flatten)]
     pub window: FitWindowArg,
@@ -65,7 +65,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
                 &s.seat_accel_mps2[w.clone()],
                 &s.cg_disp_m[w.clone()],
             )?;
-            let kind = if model == ModelArg::Linear { ModelKind::Linear } else { ModelKind::Bilinear };
+            let kind = model;
             let rep = fit(&[series], s.summary.occupant_mass_kg, kind, &FitOptions::default())?;
             write_json(&out.path().join(format!("fit_{}.json", kind.name())), &rep)?;
             let said = format!(

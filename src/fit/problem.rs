@@ -67,13 +67,15 @@ impl FitSeries {
     }
 }
 
-/// Which lumped model is fitted.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+/// Which lumped model is fitted (also the `--model` / `--fit` value on the command line).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum ModelKind {
     /// Parameters `[k, zeta]`.
+    #[value(help = "Linear spring-damper (k, c)")]
     Linear,
     /// Parameters `[k1, k2, dbot, zeta]`.
+    #[value(help = "Bilinear bottoming spring (k1, k2, Dbot, c)")]
     Bilinear,
 }
 

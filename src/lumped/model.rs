@@ -16,12 +16,15 @@ use crate::lumped::exact::Oscillator;
 /// reads that as the same *fraction of critical* in each phase (physical damping `b_i = 2 c sqrt(k_i m)`
 /// changes at `Dbot`). [`DampingMode::OneCoefficient`] keeps one physical coefficient
 /// `b = 2 c sqrt(k1 m)` for both phases. For the linear model both are identical.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+/// Also the `--damping` value on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, clap::ValueEnum)]
 pub enum DampingMode {
     /// The damping ratio is a fraction of critical damping of each phase (default).
     #[default]
+    #[value(help = "c is the fraction of critical damping of each phase (default)")]
     RatioEachPhase,
     /// One physical damping coefficient `b = 2 c sqrt(k1 m)` [N s/m] for both phases.
+    #[value(help = "One physical damping coefficient b = 2 c sqrt(k1 m) for both phases")]
     OneCoefficient,
 }
 

@@ -53,6 +53,6 @@ if [[ $QUICK == 0 ]]; then
   run tower_loop_linear "$EG" tower-loop --baseline linear --out "$OUT/tower_loop_linear"
 fi
 # wall-clock fields aside: JSON keys and Markdown table cells named wall, progress bars
-find "$OUT" -type f \( -name '*.json' -o -name '*.md' -o -name '*.stdout' -o -name '*.stderr' -o -name '*.csv' \) -print0 |
+find "$OUT" -type f \( -name '*.json' -o -name '*.md' -o -name '*.stdout' -o -name '*.stderr' -o -name '*.csv' -o -name '*.ron' \) -print0 |
   xargs -0 sed -i -E -e '/wall/d' -e '/elapsed|ETA/d' -e 's#'"$OUT"'#OUT#g'
 echo "snapshot in $OUT"
