@@ -8,7 +8,7 @@
 
 use egress::forces::contact::ForceLaw;
 use egress::forces::joint::JointKind;
-use egress::model::assembly::{BeltPointDesc, JointType};
+use egress::model::assembly::desc::{BeltPointDesc, JointType};
 use egress::scenario::build::build;
 use egress::scenario::settle::settle;
 use egress::spec::scenario::ScenarioSpec;

@@ -10,10 +10,11 @@ use egress::engine::world::JointMethod;
 use egress::forces::contact::{ForceLaw, Friction};
 use egress::forces::ellipsoid::Plane;
 use egress::forces::joint::{AngularSpring, JointDamping, JointKind, JointResistance};
-use egress::model::assembly::{
-    Assembly, AssemblyDesc, BodyDesc, ContactEllipsoid, EdgeRule, JointDesc, JointType, PlaneContactDesc,
-    SeatDesc, SeatPlane,
+use egress::model::assembly::desc::{
+    AssemblyDesc, BodyDesc, ContactEllipsoid, EdgeRule, JointDesc, JointType, PlaneContactDesc, SeatDesc,
+    SeatPlane,
 };
+use egress::model::assembly::Assembly;
 use egress::model::ground::{GroundFrame, PlaneFrame};
 use egress::model::seat_motion::SeatMotion;
 use egress::outputs::loads::{accelerometer, body_accel, joint_load};

@@ -14,10 +14,11 @@ use egress::forces::ellipsoid::Plane;
 use egress::forces::joint::{AngularSpring, JointDamping, JointKind, JointResistance};
 use egress::lumped::params::{DampingMode, LumpedModel, Spring};
 use egress::lumped::solver::simulate;
-use egress::model::assembly::{
-    Assembly, AssemblyDesc, BeltDesc, BeltPointDesc, BodyDesc, ContactEllipsoid, EdgeRule,
-    EllipsoidContactDesc, JointDesc, JointType, PlaneContactDesc, SeatAnchor, SeatDesc, SeatPlane,
+use egress::model::assembly::desc::{
+    AssemblyDesc, BeltDesc, BeltPointDesc, BodyDesc, ContactEllipsoid, EdgeRule, EllipsoidContactDesc,
+    JointDesc, JointType, PlaneContactDesc, SeatAnchor, SeatDesc, SeatPlane,
 };
+use egress::model::assembly::Assembly;
 use egress::model::ground::{GroundFrame, PlaneFrame};
 use egress::model::seat_motion::{LinearFrame, SeatMotion};
 use egress::Error;

@@ -4,7 +4,7 @@
 //! ## Frames (ATB convention: x forward, y right, z down)
 //! * **Engine-inertial frame** ("inertial" in this module): the seat frame at the pulse start, moving
 //!   at the seat's initial ground velocity (Galilean; [`crate::model::ground::GroundFrame`] relates it to still
-//!   air). Gravity is [`crate::model::assembly::AssemblyDesc::gravity`], `(0, 0, +g)` for an upright seat. rapier integrates
+//!   air). Gravity is [`crate::model::assembly::desc::AssemblyDesc::gravity`], `(0, 0, +g)` for an upright seat. rapier integrates
 //!   the bodies here.
 //! * **Seat frame**: fixed in the seat; coincides with the engine-inertial frame until the pulse
 //!   starts, then moves and turns with the prescribed 6-DoF motion ([`crate::model::seat_motion::SeatMotion`]). Seat
@@ -12,7 +12,7 @@
 //! * **Body frames**: one per body, origin at the body's C.G. (required: rapier's multibody
 //!   dynamics assume it), axes fixed in the body; ellipsoids, joint points and belt points are in it.
 //! * **Joint frames**: fixed in parent and child, coinciding in the initial posture (the neutral
-//!   posture of the joint springs); see [`crate::model::assembly::JointDesc::frame_in_parent`].
+//!   posture of the joint springs); see [`crate::model::assembly::desc::JointDesc::frame_in_parent`].
 //!
 //! ## How the seat couples
 //! The seat is not a rapier body. Its state at time t is the integral of its piecewise-linear linear
@@ -36,6 +36,7 @@
 //! ([`engine::Settings::settle_damping`]) that is switched off at t = 0. Only t >= 0 is recorded.
 
 pub mod energy;
+#[allow(clippy::module_inception)] // `engine::engine` (settings, the run) as the folder move named it
 pub mod engine;
 pub mod record;
 pub mod stages;

@@ -14,8 +14,9 @@ use crate::forces::ellipsoid::{ellipsoid_ellipsoid_from, plane_ellipsoid, Ellips
 use crate::forces::joint::JointMotion;
 use crate::forces::section::plane_ellipsoid_section;
 use crate::forces::wind::{area_load, grid_load, velocity_pressure_ground};
-use crate::model::assembly::{Assembly, BeltPoint, EdgeRule};
-use crate::model::assembly::{WindBlockerDesc, WindMethod, WindPressureDesc};
+use crate::model::assembly::desc::EdgeRule;
+use crate::model::assembly::wind::{WindBlockerDesc, WindMethod, WindPressureDesc};
+use crate::model::assembly::{Assembly, BeltPoint};
 use crate::model::ground::{GroundFrame, PlaneFrame};
 use crate::model::seat_motion::SeatState;
 use crate::numerics::interp::interpolate_vec3;
@@ -124,7 +125,7 @@ fn plane_at(p: &Plane, frame: PlaneFrame, t: f64, seat: &SeatState, ground: &Gro
 /// Contact ellipsoid `e` of a body in the inertial frame.
 fn ellipsoid_at(
     k: &crate::engine::world::BodyKinematics,
-    e: &crate::model::assembly::ContactEllipsoid,
+    e: &crate::model::assembly::desc::ContactEllipsoid,
 ) -> Ellipsoid {
     Ellipsoid { centre: k.point(&e.centre), rotation: k.rotation * e.rotation, semi_axes: e.semi_axes }
 }

@@ -8,7 +8,8 @@ use nalgebra::{UnitQuaternion, Vector3};
 use rapier3d_f64::math::{Pose, Rotation, Vector};
 use rapier3d_f64::prelude::*;
 
-use crate::model::assembly::{Assembly, JointType};
+use crate::model::assembly::desc::JointType;
+use crate::model::assembly::Assembly;
 
 /// How the joints are enforced.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -9,7 +9,7 @@ use std::path::Path;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 use plotters::prelude::*;
 
-use crate::model::assembly::BeltPointDesc;
+use crate::model::assembly::desc::BeltPointDesc;
 use crate::model::role::{plane_roles, PlaneRole};
 use crate::scenario::build::Scenario;
 use crate::units::INCH;

@@ -11,7 +11,8 @@ use nalgebra::{UnitQuaternion, Vector3};
 use serde::Serialize;
 
 use crate::engine::engine::{run, Settings};
-use crate::model::assembly::{Assembly, AssemblyDesc, JointType};
+use crate::model::assembly::desc::{AssemblyDesc, JointType};
+use crate::model::assembly::Assembly;
 use crate::model::ground::PlaneFrame;
 use crate::model::seat_motion::SeatMotion;
 use crate::scenario::build::Scenario;
