@@ -11,7 +11,8 @@ use egress::atb::deck::Deck;
 use egress::atb::gebod;
 use egress::atb::import::{import, Imported};
 use egress::io::ron::parse_ron;
-use egress::spec::body::{OccupantSpec, PostureFrameSpec, SeatSpec};
+use egress::spec::occupant::{OccupantSpec, PostureFrameSpec};
+use egress::spec::seat::SeatSpec;
 
 const DECKS: &str = "validation/atb/decks";
 

@@ -8,7 +8,7 @@ use egress::io::ron::parse_ron;
 use egress::outputs::simulate::simulate;
 use egress::population::regression::{samples, Regression, Sample, GEBOD_50M_STATURE_IN, SEGMENT_FIELDS};
 use egress::population::{generate, parse_name, Anthropometry, Sex};
-use egress::spec::body::OccupantSpec;
+use egress::spec::occupant::OccupantSpec;
 use egress::spec::scenario::ScenarioSpec;
 
 fn gebod_50m() -> OccupantSpec {

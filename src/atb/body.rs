@@ -9,8 +9,9 @@
 //!   the other four flexure values; a pin joint has no torsion spring (its torsion values must be 0).
 //! - B.5: viscous, Coulomb, Coulomb full-friction angular velocity.
 
-use crate::spec::body::{
-    EllipsoidSpec, JointKindSpec, JointResistanceSpec, JointSpec, SegmentSpec, SpringSpec, V3,
+use crate::spec::common::V3;
+use crate::spec::occupant::{
+    EllipsoidSpec, JointKindSpec, JointResistanceSpec, JointSpec, SegmentSpec, SpringSpec,
 };
 use crate::{Error, Result};
 

@@ -19,7 +19,17 @@ use crate::atb::body::{Body, JointCards, SegmentCards};
 use crate::atb::deck::{Card, Cursor, Deck};
 use crate::atb::origin::{self as o, Origins, Place};
 use crate::model::validate;
-use crate::spec::body::*;
+use crate::spec::common::V3;
+use crate::spec::occupant::{
+    OccupantSpec, OrientationSpec, PostureFrameSpec, PostureSpec, TorqueFunctionSpec, TorqueRowSpec,
+};
+use crate::spec::pulse::{MotionReferenceSpec, PulseSpec, TableInterpolationSpec, TablePulseSpec};
+use crate::spec::seat::{
+    BeltPointFrictionSpec, BeltPointSpec, BeltSpec, BeltSurfaceSpec, ExtraEllipsoidSpec, FormSpec,
+    FunctionSpec, HarnessSpec, LawSpec, PlaneContactSpec, PlaneOwnerSpec, PlaneSpec, PoseSpec, SeatSpec,
+    SegmentContactSpec, UnitSpec, WindAllocationSpec, WindBlockerSpec, WindLawSpec, WindMethodSpec,
+    WindPressureSpec, WindSpec,
+};
 use crate::units::DEG;
 use crate::{Error, Result};
 

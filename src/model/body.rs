@@ -25,7 +25,7 @@ pub struct Occupant {
     /// Initial posture from the file, in the seat frame.
     pub posture: Posture,
     /// Neutral position of the joint springs (from the file; default `JointFrames`).
-    pub spring_neutral: crate::spec::body::SpringNeutral,
+    pub spring_neutral: crate::spec::occupant::SpringNeutral,
 }
 
 /// One rigid segment.

@@ -1,7 +1,8 @@
 //! Input data and validated model of the ATB-style multibody occupant and its seat (no simulation here).
 //!
-//! Pipeline: RON file -> [`crate::spec::body`] (serde, deck or SI units in the field names, unknown fields rejected) ->
-//! [`validate`] (checks, conversion to SI) -> [`body`] (immutable validated structs in SI).
+//! Pipeline: RON file -> [`crate::spec`] (`occupant`, `seat`, `pulse`: serde, deck or SI units in the field
+//! names, unknown fields rejected) -> [`validate`] (checks, conversion to SI) -> [`body`] (immutable validated
+//! structs in SI).
 //! [`load`] reads files or the built-in copies embedded in the binary.
 //!
 //! # Units

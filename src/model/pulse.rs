@@ -3,7 +3,7 @@
 use nalgebra::Vector3;
 
 use crate::numerics::interp::{interpolate, interpolate_vec3, quadratic_pairs};
-use crate::spec::body::TableInterpolationSpec;
+use crate::spec::pulse::TableInterpolationSpec;
 
 /// Prescribed seat acceleration.
 #[derive(Debug, Clone)]
@@ -27,7 +27,7 @@ pub struct TablePulse {
     /// vehicle's local axes).
     pub angular_accel_rad_s2: Vec<Vector3<f64>>,
     /// Frame of `accel_mps2`.
-    pub motion_reference: crate::spec::body::MotionReferenceSpec,
+    pub motion_reference: crate::spec::pulse::MotionReferenceSpec,
     /// Interpolation between samples.
     pub interpolation: TableInterpolationSpec,
 }

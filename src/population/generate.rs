@@ -19,7 +19,9 @@ use crate::model::body::Occupant;
 use crate::model::validate;
 use crate::population::regression::Regression;
 use crate::population::{Anthropometry, Sex};
-use crate::spec::body::{OccupantSpec, SeatSpec, V3};
+use crate::spec::common::V3;
+use crate::spec::occupant::OccupantSpec;
+use crate::spec::seat::SeatSpec;
 use crate::units::DEG;
 use crate::{Error, Result};
 

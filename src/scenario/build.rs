@@ -43,7 +43,7 @@ use crate::model::pulse::Pulse;
 use crate::model::role::PlaneRole;
 use crate::model::seat_motion::LinearFrame;
 use crate::model::seat_motion::SeatMotion;
-use crate::spec::body::{MotionReferenceSpec, TableInterpolationSpec};
+use crate::spec::pulse::{MotionReferenceSpec, TableInterpolationSpec};
 use crate::spec::scenario::{
     CardCReading, ContactPoint, JointNeutral, Method, PlaneEdges, PulseChoice, ScenarioSpec,
 };
@@ -348,8 +348,8 @@ fn bodies(occ: &Occupant, seat: &Seat, posture: &Posture) -> (Vec<BodyDesc>, Ell
 /// The occupant's joints with their resistance (spring cards or E.7 tables); a note names the E.7 joints.
 fn joints(spec: &ScenarioSpec, occ: &Occupant, notes: &mut Vec<String>) -> Result<Vec<JointDesc>> {
     let neutral = spec.joint_neutral.unwrap_or(match occ.spring_neutral {
-        crate::spec::body::SpringNeutral::JointFrames => JointNeutral::Deck,
-        crate::spec::body::SpringNeutral::InitialPosture => JointNeutral::Posture,
+        crate::spec::occupant::SpringNeutral::JointFrames => JointNeutral::Deck,
+        crate::spec::occupant::SpringNeutral::InitialPosture => JointNeutral::Posture,
     });
     let mut joints = Vec::new();
     let mut e7 = Vec::new();

@@ -1,0 +1,97 @@
+//! The seat's functions of one variable (ATB cards E.1-E.4: constant, polynomial, table) with their
+//! units converted to SI, and the function-id lookup that contacts (their force laws) and belts use.
+
+use std::collections::HashMap;
+
+use super::ctx::Ctx;
+use crate::model::body::{ContactLaw, Form, Function, Quantity};
+use crate::spec::seat::{FormSpec, FunctionSpec, LawSpec, UnitSpec};
+use crate::units::{INCH, LBF};
+use crate::Result;
+
+fn quantity(u: UnitSpec) -> (Quantity, f64) {
+    match u {
+        UnitSpec::In => (Quantity::Length, INCH),
+        UnitSpec::M => (Quantity::Length, 1.0),
+        UnitSpec::Lb => (Quantity::Force, LBF),
+        UnitSpec::N => (Quantity::Force, 1.0),
+        UnitSpec::InPerS => (Quantity::Speed, INCH),
+        UnitSpec::MPerS => (Quantity::Speed, 1.0),
+        UnitSpec::Strain => (Quantity::Strain, 1.0),
+        UnitSpec::Dimensionless => (Quantity::Dimensionless, 1.0),
+    }
+}
+
+pub(super) fn function(ctx: &Ctx, i: usize, f: &FunctionSpec) -> Result<Function> {
+    let path = format!("functions[{i}].form");
+    let (x, sx) = quantity(f.x_unit);
+    let (y, sy) = quantity(f.y_unit);
+    let form = match &f.form {
+        FormSpec::Constant(c) => {
+            ctx.finite(&path, &[*c])?;
+            Form::Constant(c * sy)
+        }
+        FormSpec::Polynomial { coefficients, x_min, x_max } => {
+            ctx.finite(&path, coefficients)?;
+            ctx.finite(&path, &[*x_min, *x_max])?;
+            if coefficients.is_empty() || coefficients.len() > 6 {
+                return Err(ctx.err(&path, format!("1 to 6 coefficients, got {}", coefficients.len())));
+            }
+            if x_min >= x_max {
+                return Err(ctx.err(&path, format!("x_min {x_min} must be < x_max {x_max}")));
+            }
+            let coefficients =
+                coefficients.iter().enumerate().map(|(k, a)| a * sy / sx.powi(k as i32)).collect();
+            Form::Polynomial { coefficients, x_min: x_min * sx, x_max: x_max * sx }
+        }
+        FormSpec::Table(points) => {
+            if points.is_empty() {
+                return Err(ctx.err(&path, "table has no points"));
+            }
+            for (k, w) in points.windows(2).enumerate() {
+                if w[1].0 <= w[0].0 {
+                    return Err(ctx.err(
+                        &path,
+                        format!("x must increase strictly: point {} x = {} after {}", k + 1, w[1].0, w[0].0),
+                    ));
+                }
+            }
+            ctx.finite(&path, &points.iter().flat_map(|p| [p.0, p.1]).collect::<Vec<_>>())?;
+            Form::Table(points.iter().map(|(a, b)| (a * sx, b * sy)).collect())
+        }
+    };
+    ctx.finite(format!("functions[{i}].d4"), &[f.d4])?;
+    Ok(Function { id: f.id, name: f.name.clone(), x, y, form, d4: f.d4 })
+}
+
+/// Function-id lookup for a seat.
+pub(super) struct Funcs<'a> {
+    pub(super) ctx: &'a Ctx<'a>,
+    pub(super) ids: HashMap<u32, usize>,
+}
+
+impl Funcs<'_> {
+    pub(super) fn get(&self, field: &str, id: u32) -> Result<usize> {
+        self.ids.get(&id).copied().ok_or_else(|| self.ctx.err(field, format!("no function with id {id}")))
+    }
+    pub(super) fn opt(&self, field: &str, id: Option<u32>) -> Result<Option<usize>> {
+        id.map(|id| self.get(field, id)).transpose()
+    }
+    pub(super) fn law(&self, path: &str, l: &LawSpec) -> Result<ContactLaw> {
+        let f = |name: &str| format!("{path}law.{name}");
+        Ok(match l {
+            LawSpec::Classic { force, spike, r, g } => ContactLaw::Classic {
+                force: self.get(&f("force"), *force)?,
+                spike: self.opt(&f("spike"), *spike)?,
+                r: self.opt(&f("r"), *r)?,
+                g: self.opt(&f("g"), *g)?,
+            },
+            LawSpec::RateDependent { f1, f2, f3, f4 } => ContactLaw::RateDependent {
+                f1: self.get(&f("f1"), *f1)?,
+                f2: self.get(&f("f2"), *f2)?,
+                f3: self.get(&f("f3"), *f3)?,
+                f4: self.opt(&f("f4"), *f4)?,
+            },
+        })
+    }
+}

@@ -1,0 +1,71 @@
+//! A rigid segment (ATB card B.2: mass, principal moments and axes) and its contact ellipsoid, for
+//! the occupant's segments and the seat's body.
+
+use nalgebra::{Matrix3, Rotation3};
+
+use super::ctx::{vec3, Ctx};
+use crate::model::body::{Ellipsoid, Segment};
+use crate::spec::occupant::{EllipsoidSpec, SegmentSpec};
+use crate::units::{INCH, LBF_IN, LB_MASS};
+use crate::Result;
+
+/// lbf s^2 in -> kg m^2 (the same number as lbf in -> N m).
+const LB_IN_S2: f64 = LBF_IN;
+
+pub(super) fn ellipsoid(
+    ctx: &Ctx,
+    path: &str,
+    e: &EllipsoidSpec,
+    orientation: Rotation3<f64>,
+) -> Result<Ellipsoid> {
+    let axes = ctx.pick(path, ("semi_axes_in", e.semi_axes_in), INCH, ("semi_axes_m", e.semi_axes_m))?;
+    if let Some(a) = axes.si.iter().find(|a| **a <= 0.0) {
+        return Err(ctx.err(axes.field, format!("semi-axes must be > 0, got {a} m")));
+    }
+    let centre = ctx.pick(path, ("centre_in", e.centre_in), INCH, ("centre_m", e.centre_m))?;
+    Ok(Ellipsoid { semi_axes_m: vec3(axes.si), centre_m: vec3(centre.si), orientation })
+}
+
+pub(super) fn segment(ctx: &Ctx, path: &str, s: &SegmentSpec) -> Result<Segment> {
+    let mass = ctx.pick(path, ("weight_lb", s.weight_lb), LB_MASS, ("mass_kg", s.mass_kg))?;
+    if mass.si <= 0.0 {
+        return Err(ctx.err(mass.field, format!("mass must be > 0, got {} kg", mass.si)));
+    }
+    let moments = ctx.pick(
+        path,
+        ("principal_moments_lb_in_s2", s.principal_moments_lb_in_s2),
+        LB_IN_S2,
+        ("principal_moments_kg_m2", s.principal_moments_kg_m2),
+    )?;
+    let i = moments.si;
+    if let Some(v) = i.iter().find(|v| **v <= 0.0) {
+        return Err(ctx.err(moments.field, format!("principal moments must be > 0, got {v} kg m^2")));
+    }
+    for k in 0..3 {
+        let (a, b, c) = (i[k], i[(k + 1) % 3], i[(k + 2) % 3]);
+        if a > (b + c) * (1.0 + 1e-12) {
+            return Err(ctx.err(
+                moments.field,
+                format!(
+                    "triangle inequality violated: I{} = {a:.6e} > I{} + I{} = {:.6e} kg m^2 \
+                     (no rigid body has one principal moment above the sum of the other two)",
+                    k + 1,
+                    (k + 1) % 3 + 1,
+                    (k + 2) % 3 + 1,
+                    b + c
+                ),
+            ));
+        }
+    }
+    let axes = ctx
+        .rotation(&format!("{path}principal_axes_yaw_pitch_roll_deg"), s.principal_axes_yaw_pitch_roll_deg)?;
+    let tensor = axes.matrix() * Matrix3::from_diagonal(&vec3(i)) * axes.matrix().transpose();
+    Ok(Segment {
+        name: s.name.clone(),
+        mass_kg: mass.si,
+        principal_moments_kg_m2: vec3(i),
+        principal_axes: axes,
+        inertia_kg_m2: tensor,
+        ellipsoid: ellipsoid(ctx, &format!("{path}ellipsoid."), &s.ellipsoid, Rotation3::identity())?,
+    })
+}
