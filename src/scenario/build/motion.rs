@@ -8,7 +8,7 @@ use crate::model::body::Seat;
 use crate::model::pulse::Pulse;
 use crate::model::seat_motion::LinearFrame;
 use crate::model::seat_motion::SeatMotion;
-use crate::spec::body::{MotionReferenceSpec, TableInterpolationSpec};
+use crate::spec::pulse::{MotionReferenceSpec, TableInterpolationSpec};
 use crate::spec::scenario::{CardCReading, PulseChoice, ScenarioSpec};
 use crate::{Error, Result};
 

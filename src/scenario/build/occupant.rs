@@ -106,8 +106,8 @@ pub(super) fn bodies(occ: &Occupant, seat: &Seat, posture: &Posture) -> (Vec<Bod
 /// The occupant's joints with their resistance (spring cards or E.7 tables); a note names the E.7 joints.
 pub(super) fn joints(spec: &ScenarioSpec, occ: &Occupant, notes: &mut Vec<String>) -> Result<Vec<JointDesc>> {
     let neutral = spec.joint_neutral.unwrap_or(match occ.spring_neutral {
-        crate::spec::body::SpringNeutral::JointFrames => JointNeutral::Deck,
-        crate::spec::body::SpringNeutral::InitialPosture => JointNeutral::Posture,
+        crate::spec::occupant::SpringNeutral::JointFrames => JointNeutral::Deck,
+        crate::spec::occupant::SpringNeutral::InitialPosture => JointNeutral::Posture,
     });
     let mut joints = Vec::new();
     let mut e7 = Vec::new();
