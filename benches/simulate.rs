@@ -6,7 +6,7 @@
 //! settle) beside ATB V.3's time. Results: `validation/benchmarks.md`, `validation/atb/README.md`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use egress::engine::engine::run;
+use egress::engine::run::run;
 use egress::engine::world::World;
 use egress::scenario::build::build;
 use egress::scenario::settle::settle;

@@ -5,7 +5,7 @@
 //! accelerometer reads the specific force `a - g`, `g + a` toward its head. With the upper body's C.G.
 //! forward of the joint, statics gives the flexion moment `m_up g` x the lever arm.
 
-use egress::engine::engine::{run, Settings};
+use egress::engine::run::{run, Settings};
 use egress::engine::world::JointMethod;
 use egress::forces::contact::{ForceLaw, Friction};
 use egress::forces::ellipsoid::Plane;

@@ -5,8 +5,8 @@
 //! Run the timing measurement with
 //! `cargo test --release --test multibody_engine -- --ignored --nocapture per_step`.
 
-use egress::engine::engine::{run, Settings};
 use egress::engine::record::Record;
+use egress::engine::run::{run, Settings};
 use egress::engine::world::JointMethod;
 use egress::forces::belt::Belt;
 use egress::forces::contact::{ForceLaw, Friction};

@@ -33,12 +33,11 @@
 //! ## Settle
 //! The run starts at `t = -settle_s` in the initial posture at rest; the seat is stationary until
 //! t = 0 (the pulse start) and the occupant settles under gravity, optionally with an extra damping
-//! ([`engine::Settings::settle_damping`]) that is switched off at t = 0. Only t >= 0 is recorded.
+//! ([`run::Settings::settle_damping`]) that is switched off at t = 0. Only t >= 0 is recorded.
 
 pub mod energy;
-#[allow(clippy::module_inception)] // `engine::engine` (settings, the run) as the folder move named it
-pub mod engine;
 pub mod record;
+pub mod run;
 pub mod stages;
 pub mod state;
 pub mod world;

@@ -51,7 +51,7 @@ pub struct Record {
     pub energy_j: Vec<f64>,
     /// The kinetic part of `energy_j` \[J\] (translation + rotation of every body, inertial frame).
     pub kinetic_energy_j: Vec<f64>,
-    /// Per body (when [`crate::engine::engine::Settings::record_bodies`] is set): pose and velocity at each sample,
+    /// Per body (when [`crate::engine::run::Settings::record_bodies`] is set): pose and velocity at each sample,
     /// inertial frame (position of the C.G. \[m\], rotation body -> inertial, velocity [m/s], angular
     /// velocity [rad/s]); empty otherwise.
     pub bodies: Vec<Vec<crate::engine::world::BodyKinematics>>,

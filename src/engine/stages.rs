@@ -284,7 +284,7 @@ pub fn belts(a: &Assembly, s: &mut State) {
 /// (the velocity law from the named C.G.'s velocity relative to the ground, per ground-axes
 /// component), then each allocation's load on its body ellipsoid beyond its wind plane, shaded by
 /// its blockers; force and moment on the body. With `update` false the last loads are applied again
-/// (zero-order hold between updates, [`crate::engine::engine::Settings::wind_every`]).
+/// (zero-order hold between updates, [`crate::engine::run::Settings::wind_every`]).
 pub fn wind(a: &Assembly, s: &mut State, update: bool) {
     let d = a.desc();
     if s.t < 0.0 || d.wind.is_empty() {

@@ -5,8 +5,8 @@ use std::time::Instant;
 
 use nalgebra::Vector3;
 
-use crate::engine::engine::run;
 use crate::engine::record::Record;
+use crate::engine::run::run;
 use crate::lumped::dri;
 use crate::lumped::dri::multi_axis_dri;
 use crate::outputs::channels::{check_sample_rate_for_channels, filtered_cells};

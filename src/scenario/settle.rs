@@ -10,7 +10,7 @@
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::Serialize;
 
-use crate::engine::engine::{run, Settings};
+use crate::engine::run::{run, Settings};
 use crate::model::assembly::desc::{AssemblyDesc, JointType};
 use crate::model::assembly::Assembly;
 use crate::model::ground::PlaneFrame;

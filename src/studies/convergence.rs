@@ -8,7 +8,7 @@
 use nalgebra::Vector3;
 use serde::Serialize;
 
-use crate::engine::engine::run;
+use crate::engine::run::run;
 use crate::engine::world::JointMethod;
 use crate::scenario::build::build;
 use crate::scenario::settle::settle;

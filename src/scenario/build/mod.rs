@@ -31,7 +31,7 @@ mod windblast;
 
 use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 
-use crate::engine::engine::Settings;
+use crate::engine::run::Settings;
 use crate::engine::world::JointMethod;
 use crate::model::assembly::desc::{AssemblyDesc, EdgeRule, SeatDesc};
 use crate::model::assembly::Assembly;
