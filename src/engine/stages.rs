@@ -15,7 +15,7 @@ use crate::forces::joint::JointMotion;
 use crate::forces::section::plane_ellipsoid_section;
 use crate::forces::wind::{area_load, grid_load, velocity_pressure_ground};
 use crate::model::assembly::desc::EdgeRule;
-use crate::model::assembly::wind::{WindBlockerDesc, WindMethod, WindPressureDesc};
+use crate::model::assembly::desc::{WindBlockerDesc, WindMethod, WindPressureDesc};
 use crate::model::assembly::{Assembly, BeltPoint};
 use crate::model::ground::{GroundFrame, PlaneFrame};
 use crate::model::seat_motion::SeatState;

@@ -13,7 +13,6 @@
 
 pub mod desc;
 mod resolve;
-pub mod wind;
 
 use nalgebra::{UnitQuaternion, Vector3};
 

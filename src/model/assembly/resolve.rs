@@ -7,7 +7,7 @@ use nalgebra::Vector3;
 
 use crate::forces::joint::JointKind;
 use crate::model::assembly::desc::{AssemblyDesc, BeltPointDesc, BodyDesc, JointDesc, JointType};
-use crate::model::assembly::wind::{WindBlockerDesc, WindMethod, WindPressureDesc};
+use crate::model::assembly::desc::{WindBlockerDesc, WindMethod, WindPressureDesc};
 use crate::model::assembly::{Assembly, BeltPoint, Joint, Wind, JOINT_GAP_TOL};
 use crate::{Error, Result};
 

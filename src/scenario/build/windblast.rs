@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use super::quat;
 use crate::model::assembly::desc::{ContactEllipsoid, SeatPlane};
-use crate::model::assembly::wind::{WindBlockerDesc, WindDesc, WindMethod, WindPressureDesc};
+use crate::model::assembly::desc::{WindBlockerDesc, WindDesc, WindMethod, WindPressureDesc};
 use crate::model::body::{Seat, Wind, WindLaw};
 use crate::Result;
 
