@@ -754,8 +754,14 @@ fn import_graph(src: &Sources) -> Graph {
     let mut graph = Graph::new();
     for (f, (toks, uses)) in &files {
         let module = module_of(f);
-        // names bound by `use` to a module of the crate (`use crate::a::{self as x}`)
-        let mut aliases = BTreeMap::new();
+        // names bound by `use` to a module of the crate (`use crate::a::{self as x}`), seeded with the
+        // file's own child modules, which its code names bare (`ansur::percentile` in a mod.rs)
+        let mut aliases: BTreeMap<String, Vec<String>> = krate
+            .modules
+            .keys()
+            .filter(|m| m.len() == module.len() + 1 && m.starts_with(&module))
+            .map(|m| (m[m.len() - 1].clone(), m.clone()))
+            .collect();
         for _pass in 0..2 {
             for item in uses.iter().flat_map(|u| &u.items) {
                 let (Some(name), false) = (&item.name, item.glob) else { continue };
@@ -1502,6 +1508,20 @@ Prose before the tables.
         assert!(v[0].starts_with("import cycle between error.rs, spec/mod.rs:"), "{v:?}");
         assert!(v[1].starts_with("import cycle between model/body.rs, spec/body.rs:"), "{v:?}");
         assert!(v[1].contains("spec/body.rs:1 -> model/body.rs (`crate::model::Body`)"), "{v:?}");
+    }
+
+    #[test]
+    fn a_bare_child_module_path_is_an_edge() {
+        // population/mod.rs names its child `ansur` bare in code; ansur.rs imports the mod.rs's type
+        let src = tree(&[
+            ("lib.rs", "pub mod population;\n"),
+            ("population/mod.rs", "pub mod ansur;\npub enum Sex { F, M }\nfn f() { ansur::percentile(); }\n"),
+            ("population/ansur.rs", "use crate::population::Sex;\npub fn percentile() {}\n"),
+        ]);
+        assert_eq!(edges(&src, "population/mod.rs"), ["population/ansur.rs"]);
+        let v = check_import_cycles(&src);
+        assert_eq!(v.len(), 1, "{v:?}");
+        assert!(v[0].starts_with("import cycle between population/ansur.rs, population/mod.rs:"), "{v:?}");
     }
 
     #[test]

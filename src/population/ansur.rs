@@ -1,7 +1,7 @@
 //! ANSUR II (2012) stature and weight by sex: the percentile table and summary statistics copied
 //! into `occupants/population/` (sources in the files' headers).
 
-use crate::population::Sex;
+use crate::population::sex::Sex;
 use crate::units::{INCH, LB_MASS};
 use crate::{Error, Result};
 

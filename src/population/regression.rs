@@ -21,7 +21,8 @@ use std::collections::BTreeMap;
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::population::{ansur, Sex};
+use crate::population::ansur;
+use crate::population::sex::Sex;
 use crate::{Error, Result};
 
 const SEGMENTS: &str = include_str!("../../occupants/population/gebod_segments.csv");
