@@ -7,7 +7,7 @@
 //! written `[w, x, y, z]` (MuJoCo's order); vectors as `[x, y, z]`; SI units.
 
 use egress::forces::contact::ForceLaw;
-use egress::forces::joint::JointKind;
+use egress::forces::joint::ElasticLaw;
 use egress::model::assembly::desc::{BeltPointDesc, JointType};
 use egress::scenario::build::build;
 use egress::scenario::settle::settle;
@@ -78,10 +78,10 @@ fn main() {
                 // viscous damping [N m s/rad]. An ATB E.7 flexure (ball or pin) has no linear term: null.
                 "resistance": j.resistance.as_ref().map(|r| {
                     let (c1, torsion_c1) = match &r.kind {
-                        JointKind::Ball { flexure, torsion } => (Some(flexure.spring[0]), Some(torsion.spring[0])),
-                        JointKind::BallTable { torsion, .. } => (None, Some(torsion.spring[0])),
-                        JointKind::Pin { spring, .. } => (Some(spring.spring[0]), None),
-                        JointKind::PinTable { .. } => (None, None),
+                        ElasticLaw::Ball { flexure, torsion } => (Some(flexure.spring[0]), Some(torsion.spring[0])),
+                        ElasticLaw::BallTable { torsion, .. } => (None, Some(torsion.spring[0])),
+                        ElasticLaw::Pin { spring, .. } => (Some(spring.spring[0]), None),
+                        ElasticLaw::PinTable { .. } => (None, None),
                     };
                     json!({"spring_c1": c1, "torsion_c1": torsion_c1, "viscous": r.damping.viscous,
                            "coulomb": r.damping.coulomb})

@@ -3,13 +3,13 @@
 //! Unit constants are written out here (not taken from `egress::units`) so that the conversions are
 //! checked too: 1 in = 0.0254 m, 1 lbf = 0.45359237 kg x 9.80665 m/s^2 = 4.4482216152605 N.
 
-use egress::forces::belt::Belt;
+use egress::forces::belt::BeltLaw;
 use egress::forces::contact::{ContactState, ForceLaw, Friction};
 use egress::forces::ellipsoid::{
-    ellipsoid_ellipsoid, ellipsoid_ellipsoid_from, plane_ellipsoid, Ellipsoid, Plane,
+    ellipsoid_ellipsoid, ellipsoid_ellipsoid_from, plane_ellipsoid, ContactPlane, PosedEllipsoid,
 };
 use egress::forces::function::ForceFunction;
-use egress::forces::joint::{AngularSpring, JointDamping, JointKind, JointMotion, JointResistance};
+use egress::forces::joint::{AngularSpring, ElasticLaw, JointDamping, JointMotion, ResistanceLaw};
 use egress::Error;
 use nalgebra::{Unit, UnitQuaternion, Vector3};
 use proptest::prelude::*;
@@ -80,9 +80,9 @@ fn function_forms_interpolate_hold_and_vanish_below_zero() {
 
 #[test]
 fn plane_sphere_penetration_depth_point_and_normal() {
-    let plane = Plane::infinite(Vector3::zeros(), Vector3::new(0.0, 0.0, 2.0)).unwrap();
+    let plane = ContactPlane::infinite(Vector3::zeros(), Vector3::new(0.0, 0.0, 2.0)).unwrap();
     let sphere =
-        Ellipsoid::new(Vector3::new(0.3, -0.2, 0.08), UnitQuaternion::identity(), Vector3::repeat(0.1))
+        PosedEllipsoid::new(Vector3::new(0.3, -0.2, 0.08), UnitQuaternion::identity(), Vector3::repeat(0.1))
             .unwrap();
     let deep = plane_ellipsoid(&plane, &sphere, 0.0).unwrap();
     close(deep.depth, 0.02, 1e-15);
@@ -93,7 +93,7 @@ fn plane_sphere_penetration_depth_point_and_normal() {
     let cen = plane_ellipsoid(&plane, &sphere, 1.0).unwrap();
     close_v(&cen.point, &Vector3::new(0.3, -0.2, 0.0), 1e-15);
     // Above the plane: no contact.
-    let up = Ellipsoid { centre: Vector3::new(0.0, 0.0, 0.1001), ..sphere };
+    let up = PosedEllipsoid { centre: Vector3::new(0.0, 0.0, 0.1001), ..sphere };
     assert!(plane_ellipsoid(&plane, &up, 0.0).is_none());
 }
 
@@ -105,8 +105,8 @@ fn plane_tilted_ellipsoid_matches_closed_form_extent() {
     let (n1, n2, n3) = (-0.5, 0.0, 3f64.sqrt() / 2.0);
     let h = (a * a * n1 * n1 + b * b * n2 * n2 + c * c * n3 * n3).sqrt(); // 0.108972...
     let rot = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), 30.0 * DEG);
-    let ell = Ellipsoid::new(Vector3::new(0.0, 0.0, 0.1), rot, Vector3::new(a, b, c)).unwrap();
-    let plane = Plane::infinite(Vector3::new(5.0, 7.0, 0.0), Vector3::z()).unwrap();
+    let ell = PosedEllipsoid::new(Vector3::new(0.0, 0.0, 0.1), rot, Vector3::new(a, b, c)).unwrap();
+    let plane = ContactPlane::infinite(Vector3::new(5.0, 7.0, 0.0), Vector3::z()).unwrap();
     let p = plane_ellipsoid(&plane, &ell, 0.0).unwrap();
     close(p.depth, h - 0.1, 1e-14);
     // The deepest point is on the surface, at depth h below the centre.
@@ -120,28 +120,39 @@ fn plane_tilted_ellipsoid_matches_closed_form_extent() {
 #[test]
 fn finite_rectangle_rejects_contacts_outside_its_edges() {
     // Seat pan 0.4 x 0.4 m at z = 0 (normal +z from the right-hand order of the points).
-    let pan =
-        Plane::parallelogram(Vector3::zeros(), Vector3::new(0.4, 0.0, 0.0), Vector3::new(0.0, 0.4, 0.0))
-            .unwrap();
+    let pan = ContactPlane::parallelogram(
+        Vector3::zeros(),
+        Vector3::new(0.4, 0.0, 0.0),
+        Vector3::new(0.0, 0.4, 0.0),
+    )
+    .unwrap();
     close_v(&pan.normal.into_inner(), &Vector3::z(), 1e-15);
     let inside =
-        Ellipsoid::new(Vector3::new(0.2, 0.2, 0.09), UnitQuaternion::identity(), Vector3::repeat(0.1))
+        PosedEllipsoid::new(Vector3::new(0.2, 0.2, 0.09), UnitQuaternion::identity(), Vector3::repeat(0.1))
             .unwrap();
     close(plane_ellipsoid(&pan, &inside, 0.0).unwrap().depth, 0.01, 1e-15);
-    let outside = Ellipsoid { centre: Vector3::new(0.45, 0.2, 0.09), ..inside };
+    let outside = PosedEllipsoid { centre: Vector3::new(0.45, 0.2, 0.09), ..inside };
     assert!(plane_ellipsoid(&pan, &outside, 0.0).is_none());
-    assert!(is_invalid(Plane::parallelogram(Vector3::zeros(), Vector3::x(), Vector3::new(2.0, 0.0, 0.0))));
+    assert!(is_invalid(ContactPlane::parallelogram(
+        Vector3::zeros(),
+        Vector3::x(),
+        Vector3::new(2.0, 0.0, 0.0)
+    )));
 }
 
 #[test]
 fn finite_parallelogram_bounds_by_its_oblique_edges() {
     // ATB card D.2 parallelogram: corner 0, edges (0.4, 0, 0) and (0.2, 0.4, 0). A point at y = 0.2
     // is inside for 0.1 < x < 0.5 (the slanted edges x = y / 2 and x = 0.4 + y / 2), outside beyond.
-    let pan =
-        Plane::parallelogram(Vector3::zeros(), Vector3::new(0.4, 0.0, 0.0), Vector3::new(0.2, 0.4, 0.0))
-            .unwrap();
+    let pan = ContactPlane::parallelogram(
+        Vector3::zeros(),
+        Vector3::new(0.4, 0.0, 0.0),
+        Vector3::new(0.2, 0.4, 0.0),
+    )
+    .unwrap();
     let ball = |x: f64| {
-        Ellipsoid::new(Vector3::new(x, 0.2, 0.09), UnitQuaternion::identity(), Vector3::repeat(0.1)).unwrap()
+        PosedEllipsoid::new(Vector3::new(x, 0.2, 0.09), UnitQuaternion::identity(), Vector3::repeat(0.1))
+            .unwrap()
     };
     for (x, inside) in [(0.09, false), (0.11, true), (0.45, true), (0.49, true), (0.51, false)] {
         assert_eq!(plane_ellipsoid(&pan, &ball(x), 0.0).is_some(), inside, "x = {x}");
@@ -151,9 +162,10 @@ fn finite_parallelogram_bounds_by_its_oblique_edges() {
 #[test]
 fn two_spheres_penetrate_by_radius_sum_minus_distance() {
     let dir = Vector3::new(1.0, 1.0, 1.0).normalize();
-    let s1 = Ellipsoid::new(Vector3::new(0.1, 0.2, 0.3), UnitQuaternion::identity(), Vector3::repeat(0.1))
-        .unwrap();
-    let s2 = Ellipsoid::new(
+    let s1 =
+        PosedEllipsoid::new(Vector3::new(0.1, 0.2, 0.3), UnitQuaternion::identity(), Vector3::repeat(0.1))
+            .unwrap();
+    let s2 = PosedEllipsoid::new(
         s1.centre + 0.12 * dir,
         UnitQuaternion::from_euler_angles(0.3, 0.2, 0.1),
         Vector3::repeat(0.05),
@@ -164,26 +176,27 @@ fn two_spheres_penetrate_by_radius_sum_minus_distance() {
     close_v(&p.normal.into_inner(), &dir, 1e-9);
     // Contact point midway between the two surface points along the normal.
     close_v(&p.point, &(s1.centre + 0.5 * (0.1 + 0.12 - 0.05) * dir), 1e-9);
-    let far = Ellipsoid { centre: s1.centre + 0.16 * dir, ..s2 };
+    let far = PosedEllipsoid { centre: s1.centre + 0.16 * dir, ..s2 };
     assert!(ellipsoid_ellipsoid(&s1, &far).is_none());
 }
 
 #[test]
 fn sphere_on_ellipsoid_axis() {
     // Ellipsoid (0.2, 0.1, 0.05) turned 90 deg about z: its long axis lies along world y.
-    let e = Ellipsoid::new(
+    let e = PosedEllipsoid::new(
         Vector3::zeros(),
         UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 90.0 * DEG),
         Vector3::new(0.2, 0.1, 0.05),
     )
     .unwrap();
-    let s = Ellipsoid::new(Vector3::new(0.0, 0.22, 0.0), UnitQuaternion::identity(), Vector3::repeat(0.05))
-        .unwrap();
+    let s =
+        PosedEllipsoid::new(Vector3::new(0.0, 0.22, 0.0), UnitQuaternion::identity(), Vector3::repeat(0.05))
+            .unwrap();
     let p = ellipsoid_ellipsoid(&e, &s).unwrap();
     close(p.depth, 0.2 + 0.05 - 0.22, 1e-12);
     close_v(&p.normal.into_inner(), &Vector3::y(), 1e-9);
     // Along the short z axis: extent 0.05.
-    let s = Ellipsoid { centre: Vector3::new(0.0, 0.0, 0.09), ..s };
+    let s = PosedEllipsoid { centre: Vector3::new(0.0, 0.0, 0.09), ..s };
     close(ellipsoid_ellipsoid(&e, &s).unwrap().depth, 0.05 + 0.05 - 0.09, 1e-12);
 }
 
@@ -217,9 +230,11 @@ fn sphere_off_centre_on_flat_ellipsoid_finds_true_normal() {
     // A flat spheroid (1, 1, 0.05) and a sphere of radius 0.05 centred at (0.9, 0, 0.04): the centre
     // line is nearly along x, far from the contact normal; the depth is r - distance(centre, surface).
     let (a, c, r) = (1.0, 0.05, 0.05);
-    let disk = Ellipsoid::new(Vector3::zeros(), UnitQuaternion::identity(), Vector3::new(a, a, c)).unwrap();
+    let disk =
+        PosedEllipsoid::new(Vector3::zeros(), UnitQuaternion::identity(), Vector3::new(a, a, c)).unwrap();
     let ball =
-        Ellipsoid::new(Vector3::new(0.9, 0.0, 0.04), UnitQuaternion::identity(), Vector3::repeat(r)).unwrap();
+        PosedEllipsoid::new(Vector3::new(0.9, 0.0, 0.04), UnitQuaternion::identity(), Vector3::repeat(r))
+            .unwrap();
     let expected = r - point_ellipse_distance(0.9, 0.04, a, c);
     let p = ellipsoid_ellipsoid(&disk, &ball).unwrap();
     close(p.depth, expected, 1e-7);
@@ -401,8 +416,8 @@ fn friction_ramps_linearly_to_two_inches_per_second() {
 // ---------------------------------------------------------------------------------------------
 // Joints
 
-fn ball(flexure: AngularSpring, torsion: AngularSpring, damping: JointDamping) -> JointResistance {
-    JointResistance { kind: JointKind::Ball { flexure, torsion }, damping }
+fn ball(flexure: AngularSpring, torsion: AngularSpring, damping: JointDamping) -> ResistanceLaw {
+    ResistanceLaw { kind: ElasticLaw::Ball { flexure, torsion }, damping }
 }
 
 fn no_damping() -> JointDamping {
@@ -447,7 +462,7 @@ fn joint_stop_acts_beyond_stop_angle_and_dissipates_on_unloading() {
     // c1 = 10 N m/rad; stop at 0.5 rad with k2 = 1000 N m/rad^2 on the excess; dissipation 0.7.
     let spring = AngularSpring::new([10.0, 0.0, 0.0], 0.5, [0.0, 1000.0, 0.0], 0.7).unwrap();
     let j =
-        JointResistance { kind: JointKind::Pin { axis: Vector3::y_axis(), spring }, damping: no_damping() };
+        ResistanceLaw { kind: ElasticLaw::Pin { axis: Vector3::y_axis(), spring }, damping: no_damping() };
     let at = |angle: f64, rate: f64| {
         let rel = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), angle);
         let m = JointMotion {
@@ -509,11 +524,11 @@ fn atb_joint_card_converts_units() {
 // ---------------------------------------------------------------------------------------------
 // Belts
 
-fn restraint_belt(spans: usize, l0: f64, slack: f64) -> Belt {
+fn restraint_belt(spans: usize, l0: f64, slack: f64) -> BeltLaw {
     // ACES II "RESTRAINT BELT": F = 25000 x strain lbf (table to strain 1), elastic; free sliding,
     // reference length l0 shared equally by the spans.
     let f = ForceFunction::table(&[(0.0, 0.0), (1.0, 25_000.0)]).unwrap().rescaled(1.0, LBF).unwrap();
-    Belt::free_sliding(ForceLaw::hysteretic(f, 1.0, 0.0).unwrap(), vec![l0 / spans as f64; spans], slack)
+    BeltLaw::free_sliding(ForceLaw::hysteretic(f, 1.0, 0.0).unwrap(), vec![l0 / spans as f64; spans], slack)
         .unwrap()
 }
 
@@ -579,14 +594,14 @@ fn unphysical_parameters_are_errors_not_panics() {
     assert!(is_invalid(AngularSpring::new([1.0, 0.0, 0.0], 0.5, [0.0; 3], 1.5)));
     assert!(is_invalid(JointDamping::new(-0.1, 0.0, 1.0)));
     assert!(is_invalid(Friction::atb(-0.2)));
-    assert!(is_invalid(Ellipsoid::new(
+    assert!(is_invalid(PosedEllipsoid::new(
         Vector3::zeros(),
         UnitQuaternion::identity(),
         Vector3::new(0.1, -0.1, 0.1)
     )));
-    assert!(is_invalid(Plane::infinite(Vector3::zeros(), Vector3::zeros())));
-    assert!(is_invalid(Belt::free_sliding(linear_law(1.0, 1.0, 0.0), vec![0.0], 0.0)));
-    assert!(is_invalid(Belt::free_sliding(linear_law(1.0, 1.0, 0.0), vec![1.0], -1.0)));
+    assert!(is_invalid(ContactPlane::infinite(Vector3::zeros(), Vector3::zeros())));
+    assert!(is_invalid(BeltLaw::free_sliding(linear_law(1.0, 1.0, 0.0), vec![0.0], 0.0)));
+    assert!(is_invalid(BeltLaw::free_sliding(linear_law(1.0, 1.0, 0.0), vec![1.0], -1.0)));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -664,21 +679,22 @@ fn per_step_cost() {
         black_box(acc);
         println!("{name}: {:.1} ns per call", t0.elapsed().as_nanos() as f64 / n as f64);
     };
-    let plane = Plane::infinite(Vector3::zeros(), Vector3::z()).unwrap();
-    let ell = Ellipsoid::new(
+    let plane = ContactPlane::infinite(Vector3::zeros(), Vector3::z()).unwrap();
+    let ell = PosedEllipsoid::new(
         Vector3::new(0.0, 0.0, 0.1),
         UnitQuaternion::from_euler_angles(0.2, 0.5, 0.1),
         Vector3::new(0.2, 0.1, 0.05),
     )
     .unwrap();
     time("plane_ellipsoid", &mut |i| {
-        let e = Ellipsoid { centre: Vector3::new(0.0, 0.0, 0.1 + 1e-9 * i as f64), ..ell };
+        let e = PosedEllipsoid { centre: Vector3::new(0.0, 0.0, 0.1 + 1e-9 * i as f64), ..ell };
         plane_ellipsoid(black_box(&plane), &e, 0.0).map_or(0.0, |p| p.depth)
     });
     let disk =
-        Ellipsoid::new(Vector3::zeros(), UnitQuaternion::identity(), Vector3::new(1.0, 1.0, 0.05)).unwrap();
+        PosedEllipsoid::new(Vector3::zeros(), UnitQuaternion::identity(), Vector3::new(1.0, 1.0, 0.05))
+            .unwrap();
     time("ellipsoid_ellipsoid (off-centre sphere on flat spheroid)", &mut |i| {
-        let b = Ellipsoid::new(
+        let b = PosedEllipsoid::new(
             Vector3::new(0.9, 1e-9 * i as f64, 0.04),
             UnitQuaternion::identity(),
             Vector3::repeat(0.05),
@@ -688,13 +704,13 @@ fn per_step_cost() {
     });
     let normal = ellipsoid_ellipsoid(
         &disk,
-        &Ellipsoid::new(Vector3::new(0.9, 0.0, 0.04), UnitQuaternion::identity(), Vector3::repeat(0.05))
+        &PosedEllipsoid::new(Vector3::new(0.9, 0.0, 0.04), UnitQuaternion::identity(), Vector3::repeat(0.05))
             .unwrap(),
     )
     .unwrap()
     .normal;
     time("ellipsoid_ellipsoid_from (same, warm-started)", &mut |i| {
-        let b = Ellipsoid::new(
+        let b = PosedEllipsoid::new(
             Vector3::new(0.9, 1e-9 * i as f64, 0.04),
             UnitQuaternion::identity(),
             Vector3::repeat(0.05),

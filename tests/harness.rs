@@ -2,7 +2,7 @@
 //! stick and slip over one frictional point, locked points, the frictionless belt, the friction
 //! conditions of a long belt, bad input, lift-off and return of a point on an ellipsoid.
 
-use egress::forces::belt::{Belt, BeltSurface, PointFriction};
+use egress::forces::belt::{BeltLaw, BeltSurface, PointFriction};
 use egress::forces::contact::{ContactState, ForceLaw};
 use egress::forces::function::ForceFunction;
 use egress::model::body::BeltPointFriction;
@@ -69,7 +69,7 @@ fn one_point_sticks_below_mu_n_and_slips_at_exactly_mu_n() {
     let (c, s) = (vee.a / l, vee.h / l);
     // Pretension: slack -2 mm over the 1 m belt: both spans start at strain 1 / (1 - 0.002) - 1.
     let slack = -0.002;
-    let belt = Belt::new(
+    let belt = BeltLaw::new(
         linear_law(),
         vec![l, l],
         slack,
@@ -123,7 +123,7 @@ fn one_point_sticks_below_mu_n_and_slips_at_exactly_mu_n() {
 
     // Self-locking: with mu tan(theta/2) >= 1 (here a <= mu h: p = (a - mu h) / l <= 0) no tension
     // ratio is too large; the point holds any stretch.
-    let locking = Belt::new(
+    let locking = BeltLaw::new(
         linear_law(),
         vec![l, l],
         slack,
@@ -136,7 +136,7 @@ fn one_point_sticks_below_mu_n_and_slips_at_exactly_mu_n() {
     assert!(rel(t.end1, tp) < 1e-12 && t.end2 > 20.0 * tp);
 
     // A straight belt has N = 0: any friction coefficient lets the tensions equalise.
-    let straight = Belt::new(
+    let straight = BeltLaw::new(
         linear_law(),
         vec![0.5, 0.5],
         0.0,
@@ -158,7 +158,7 @@ fn slip_is_kept_on_partial_unloading_and_reverses_at_the_reverse_limit() {
     let (l, mu) = (vee.l(), 0.5);
     let (c, s) = (vee.a / l, vee.h / l);
     let r = (c + mu * s) / (c - mu * s);
-    let belt = Belt::new(
+    let belt = BeltLaw::new(
         linear_law(),
         vec![l, l],
         -0.002,
@@ -191,20 +191,20 @@ fn a_locked_point_makes_the_halves_independent() {
     // Straight belt 0 - 1 - 2 along x, 0.5 m spans. Stretch the first half by 1 %.
     let pts = [v(-0.005, 0.0, 0.0), v(0.5, 0.0, 0.0), v(1.0, 0.0, 0.0)];
     let mut f = [Vector3::zeros(); 3];
-    let locked = Belt::new(linear_law(), vec![0.5, 0.5], 0.0, vec![PointFriction::Locked; 3]).unwrap();
+    let locked = BeltLaw::new(linear_law(), vec![0.5, 0.5], 0.0, vec![PointFriction::Locked; 3]).unwrap();
     let mut st = locked.initial_state();
     let t = locked.step(&mut st, &pts, &[0.0; 2], &mut f);
     assert!(rel(t.end1, K * 0.505 / 0.5 - K) < 1e-12);
     assert_eq!(t.end2, 0.0, "the other half stays at zero tension");
     assert_eq!(st.reference_m(), &[0.5, 0.5][..]);
     // The same belt sliding freely shares the stretch: equal strain 0.005 / 1.
-    let free = Belt::free_sliding(linear_law(), vec![0.5, 0.5], 0.0).unwrap();
+    let free = BeltLaw::free_sliding(linear_law(), vec![0.5, 0.5], 0.0).unwrap();
     let t = free.step(&mut free.initial_state(), &pts, &[0.0; 2], &mut f);
     assert!(rel(t.end1, K * 0.005) < 1e-12 && rel(t.end2, K * 0.005) < 1e-12);
 
     // ATB's lap belt shape: free points either side of a locked centre. Stretch the left half:
     // the left spans share its strain, the right half stays unloaded.
-    let lap = Belt::new(
+    let lap = BeltLaw::new(
         linear_law(),
         vec![0.25; 4],
         0.0,
@@ -290,8 +290,8 @@ fn frictionless_belt_reproduces_the_single_tension_belt_bit_for_bit() {
     )
     .unwrap();
     let path = wander(7, 400);
-    let belt = Belt::free_sliding(law.clone(), Belt::span_lengths(&path[0]), 0.0).unwrap();
-    let l0 = Belt::length(&path[0]);
+    let belt = BeltLaw::free_sliding(law.clone(), BeltLaw::span_lengths(&path[0]), 0.0).unwrap();
+    let l0 = BeltLaw::length(&path[0]);
     let (mut st, mut one) = (belt.initial_state(), ContactState::default());
     let (mut f, mut g) = (vec![Vector3::zeros(); 7], vec![Vector3::zeros(); 7]);
     let mut loaded = 0;
@@ -311,14 +311,14 @@ fn frictionless_belt_reproduces_the_single_tension_belt_bit_for_bit() {
 fn frictionless_belt_with_slack_uses_atb_slack() {
     // ATB: every span's reference length scaled by 1 + s / L0, so strain = L / (L0 + s) - 1.
     let path = wander(5, 50);
-    let l0 = Belt::length(&path[0]);
+    let l0 = BeltLaw::length(&path[0]);
     for slack in [0.003, -0.004] {
-        let belt = Belt::free_sliding(linear_law(), Belt::span_lengths(&path[0]), slack).unwrap();
+        let belt = BeltLaw::free_sliding(linear_law(), BeltLaw::span_lengths(&path[0]), slack).unwrap();
         let mut st = belt.initial_state();
         let mut f = vec![Vector3::zeros(); 5];
         for pts in &path {
             let t = belt.step(&mut st, pts, &[0.0; 4], &mut f);
-            let want = K * (Belt::length(pts) / (l0 + slack) - 1.0).max(0.0);
+            let want = K * (BeltLaw::length(pts) / (l0 + slack) - 1.0).max(0.0);
             assert!((t.max - want).abs() <= 1e-9 * want.max(1.0), "{} vs {want}", t.max);
         }
     }
@@ -374,7 +374,7 @@ proptest! {
             mu[i] = mus[i - 1];
             friction[i] = PointFriction::Coulomb { mu: mu[i] };
         }
-        let belt = Belt::new(linear_law(), Belt::span_lengths(&pts), slack, friction).unwrap();
+        let belt = BeltLaw::new(linear_law(), BeltLaw::span_lengths(&pts), slack, friction).unwrap();
         let mut st = belt.initial_state();
         let mut f = vec![Vector3::zeros(); 12];
         for (step, d) in [pull, 0.3 * pull, pull * 1.5].iter().enumerate() {
@@ -396,7 +396,7 @@ proptest! {
 #[test]
 fn bad_point_friction_is_a_clear_error() {
     let l = vec![0.5, 0.5];
-    let e = Belt::new(
+    let e = BeltLaw::new(
         linear_law(),
         l.clone(),
         0.0,
@@ -404,7 +404,7 @@ fn bad_point_friction_is_a_clear_error() {
     )
     .unwrap_err();
     assert_eq!(field_of(&e), "friction[1].mu", "{e}");
-    let e = Belt::new(
+    let e = BeltLaw::new(
         linear_law(),
         l.clone(),
         0.0,
@@ -412,7 +412,7 @@ fn bad_point_friction_is_a_clear_error() {
     )
     .unwrap_err();
     assert_eq!(field_of(&e), "friction[1].mu", "{e}");
-    let e = Belt::new(
+    let e = BeltLaw::new(
         linear_law(),
         l.clone(),
         0.0,
@@ -421,11 +421,11 @@ fn bad_point_friction_is_a_clear_error() {
     .unwrap_err();
     assert_eq!(field_of(&e), "friction[0]", "{e}");
     assert!(e.to_string().contains("locked"), "{e}");
-    let e = Belt::new(linear_law(), l.clone(), 0.0, vec![PointFriction::Locked; 2]).unwrap_err();
+    let e = BeltLaw::new(linear_law(), l.clone(), 0.0, vec![PointFriction::Locked; 2]).unwrap_err();
     assert_eq!(field_of(&e), "friction", "{e}");
-    let e = Belt::new(linear_law(), vec![0.5, 0.0], 0.0, vec![PointFriction::Locked; 3]).unwrap_err();
+    let e = BeltLaw::new(linear_law(), vec![0.5, 0.0], 0.0, vec![PointFriction::Locked; 3]).unwrap_err();
     assert_eq!(field_of(&e), "span_lengths_m[1]", "{e}");
-    let e = Belt::new(linear_law(), l, -1.0, vec![PointFriction::Locked; 3]).unwrap_err();
+    let e = BeltLaw::new(linear_law(), l, -1.0, vec![PointFriction::Locked; 3]).unwrap_err();
     assert_eq!(field_of(&e), "slack", "{e}");
 }
 
@@ -530,12 +530,12 @@ fn points_on_an_ellipsoid_are_moved_radially_onto_its_surface() {
 /// interior point fixed at the sphere's top (0, 0, R), friction `mu`, pretension 2 mm.
 const R_SPHERE: f64 = 0.1;
 
-fn sphere_belt(mu: f64, on_sphere: bool) -> Belt {
+fn sphere_belt(mu: f64, on_sphere: bool) -> BeltLaw {
     let top = v(0.0, 0.0, R_SPHERE);
     let pts = [v(-0.3, 0.0, 0.0), top, v(0.3, 0.0, 0.0)];
-    let belt = Belt::new(
+    let belt = BeltLaw::new(
         linear_law(),
-        Belt::span_lengths(&pts),
+        BeltLaw::span_lengths(&pts),
         -0.002,
         vec![PointFriction::Locked, PointFriction::Coulomb { mu }, PointFriction::Locked],
     )
@@ -562,7 +562,7 @@ fn a_point_the_belt_stops_wrapping_lifts_off_and_returns_with_its_length_shared_
     let wrapped = [v(-0.3, 0.0, 0.0), top, v(0.3, 0.0, 0.0)];
     let t = belt.step_on_surfaces(&mut st, &wrapped, &sphere_normals(), &[0.0; 2], &mut f);
     assert_eq!(st.in_play(), &[true, true, true]);
-    let e = Belt::length(&wrapped) / total - 1.0;
+    let e = BeltLaw::length(&wrapped) / total - 1.0;
     assert!(rel(t.end1, K * e) < 1e-12 && rel(t.end2, K * e) < 1e-12, "{t:?}");
     // the anchors rise above the top and spread: the straight belt would not touch the point
     let lifted = [v(-0.32, 0.0, 0.2), top, v(0.32, 0.0, 0.2)];
@@ -589,7 +589,7 @@ fn a_point_the_belt_stops_wrapping_lifts_off_and_returns_with_its_length_shared_
     let back = [v(-0.2, 0.0, 0.0), top, v(0.4, 0.0, 0.0)];
     let t = belt.step_on_surfaces(&mut st, &back, &sphere_normals(), &[0.0; 2], &mut f);
     assert_eq!(st.in_play(), &[true, true, true], "the point returns");
-    let l = Belt::span_lengths(&back);
+    let l = BeltLaw::span_lengths(&back);
     let b = st.reference_m();
     assert!(
         rel(b[0], total * l[0] / (l[0] + l[1])) < 1e-12 && rel(b[1], total * l[1] / (l[0] + l[1])) < 1e-12,
@@ -618,7 +618,7 @@ fn bare_and_locked_points_and_plain_steps_never_lift_off() {
     let pts = [v(-0.3, 0.0, 0.0), v(0.0, 0.0, R_SPHERE), v(0.3, 0.0, 0.0)];
     let sphere =
         BeltSurface { centre_m: Vector3::zeros(), form: Matrix3::identity() / (R_SPHERE * R_SPHERE) };
-    let locked = Belt::new(linear_law(), Belt::span_lengths(&pts), 0.0, vec![PointFriction::Locked; 3])
+    let locked = BeltLaw::new(linear_law(), BeltLaw::span_lengths(&pts), 0.0, vec![PointFriction::Locked; 3])
         .unwrap()
         .with_surfaces(vec![None, Some(sphere), None])
         .unwrap();

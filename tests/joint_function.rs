@@ -5,7 +5,7 @@
 
 use std::f64::consts::PI;
 
-use egress::forces::joint::{AngularSpring, JointDamping, JointKind, JointMotion, JointResistance};
+use egress::forces::joint::{AngularSpring, ElasticLaw, JointDamping, JointMotion, ResistanceLaw};
 use egress::forces::joint_function::{FlexureFunction, FlexurePolynomials, FlexureTable};
 use egress::model::load::{builtin_occupant, load_occupant_str};
 use egress::units::{DEG, LBF_IN};
@@ -134,9 +134,9 @@ fn no_damping() -> JointDamping {
     JointDamping::new(0.0, 0.0, 1.0).unwrap()
 }
 
-fn tabulated(table: FlexureTable, torsion: AngularSpring) -> JointResistance {
-    JointResistance {
-        kind: JointKind::BallTable { flexure: FlexureFunction::Table(table), torsion },
+fn tabulated(table: FlexureTable, torsion: AngularSpring) -> ResistanceLaw {
+    ResistanceLaw {
+        kind: ElasticLaw::BallTable { flexure: FlexureFunction::Table(table), torsion },
         damping: no_damping(),
     }
 }
@@ -455,8 +455,8 @@ fn polynomial_rows_are_sums_of_powers_of_theta_minus_theta0() {
 
 #[test]
 fn a_pin_joint_function_restores_with_the_row_of_its_bending_side() {
-    let j = JointResistance {
-        kind: JointKind::PinTable { axis: Vector3::y_axis(), flexure: elbow() },
+    let j = ResistanceLaw {
+        kind: ElasticLaw::PinTable { axis: Vector3::y_axis(), flexure: elbow() },
         damping: no_damping(),
     };
     let parent = UnitQuaternion::from_euler_angles(0.2, -0.4, 0.9);

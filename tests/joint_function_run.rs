@@ -2,7 +2,7 @@
 //! shoulders' (RS, LS) resistance-torque peaks and their parts, next to ATB's figures.
 //! Run: `cargo test --release --test joint_function_run -- --ignored --nocapture`.
 
-use egress::forces::joint::{JointKind, JointMotion};
+use egress::forces::joint::{ElasticLaw, JointMotion};
 use egress::outputs::simulate::simulate;
 use egress::spec::scenario::ScenarioSpec;
 
@@ -40,7 +40,7 @@ fn aces2_shoulder_torque_peaks_next_to_atb() {
             res.torque(&m)
         };
         let flexure_nm = |n: usize| match &res.kind {
-            JointKind::BallTable { flexure, .. } => {
+            ElasticLaw::BallTable { flexure, .. } => {
                 let t = angles(n);
                 flexure.magnitude(t.flexure, t.azimuth)
             }

@@ -8,8 +8,8 @@
 use egress::engine::run::{run, Settings};
 use egress::engine::world::JointMethod;
 use egress::forces::contact::{ForceLaw, Friction};
-use egress::forces::ellipsoid::Plane;
-use egress::forces::joint::{AngularSpring, JointDamping, JointKind, JointResistance};
+use egress::forces::ellipsoid::ContactPlane;
+use egress::forces::joint::{AngularSpring, ElasticLaw, JointDamping, ResistanceLaw};
 use egress::model::assembly::desc::{
     AssemblyDesc, BodyDesc, ContactEllipsoid, EdgeRule, JointDesc, JointType, PlaneContactDesc, SeatDesc,
     SeatPlane,
@@ -59,8 +59,8 @@ fn two_bodies(
         frame_in_parent: UnitQuaternion::identity(),
         frame_in_child: None,
         kind: JointType::Ball,
-        resistance: Some(JointResistance {
-            kind: JointKind::Ball { flexure: spring, torsion: spring },
+        resistance: Some(ResistanceLaw {
+            kind: ElasticLaw::Ball { flexure: spring, torsion: spring },
             damping: JointDamping::new(damping, 0.0, 1.0).unwrap(),
         }),
     };
@@ -71,7 +71,7 @@ fn two_bodies(
         seat: SeatDesc {
             planes: vec![SeatPlane {
                 name: "pan".into(),
-                plane: Plane::infinite(Vector3::zeros(), Vector3::new(0.0, 0.0, -1.0)).unwrap(),
+                plane: ContactPlane::infinite(Vector3::zeros(), Vector3::new(0.0, 0.0, -1.0)).unwrap(),
                 frame: PlaneFrame::Seat,
             }],
             anchors: vec![],

@@ -8,10 +8,10 @@
 use egress::engine::record::Record;
 use egress::engine::run::{run, Settings};
 use egress::engine::world::JointMethod;
-use egress::forces::belt::Belt;
+use egress::forces::belt::BeltLaw;
 use egress::forces::contact::{ForceLaw, Friction};
-use egress::forces::ellipsoid::Plane;
-use egress::forces::joint::{AngularSpring, JointDamping, JointKind, JointResistance};
+use egress::forces::ellipsoid::ContactPlane;
+use egress::forces::joint::{AngularSpring, ElasticLaw, JointDamping, ResistanceLaw};
 use egress::lumped::model::{DampingMode, LumpedModel, Spring};
 use egress::lumped::solver::simulate;
 use egress::model::assembly::desc::{
@@ -57,7 +57,7 @@ fn joint(
     child: &str,
     at: Vector3<f64>,
     kind: JointType,
-    r: Option<JointResistance>,
+    r: Option<ResistanceLaw>,
 ) -> JointDesc {
     let pos = |n: &str| bodies.iter().find(|b| b.name == n).unwrap().position;
     JointDesc {
@@ -73,25 +73,29 @@ fn joint(
     }
 }
 
-fn ball(k: f64, c: f64) -> JointResistance {
+fn ball(k: f64, c: f64) -> ResistanceLaw {
     let s = AngularSpring::linear(k).unwrap();
-    JointResistance {
-        kind: JointKind::Ball { flexure: s, torsion: s },
+    ResistanceLaw {
+        kind: ElasticLaw::Ball { flexure: s, torsion: s },
         damping: JointDamping::new(c, 0.0, 1.0).unwrap(),
     }
 }
 
-fn pin_y(k: f64, c: f64) -> (JointType, Option<JointResistance>) {
+fn pin_y(k: f64, c: f64) -> (JointType, Option<ResistanceLaw>) {
     let axis = Vector3::y_axis();
-    let r = JointResistance {
-        kind: JointKind::Pin { axis, spring: AngularSpring::linear(k).unwrap() },
+    let r = ResistanceLaw {
+        kind: ElasticLaw::Pin { axis, spring: AngularSpring::linear(k).unwrap() },
         damping: JointDamping::new(c, 0.0, 1.0).unwrap(),
     };
     (JointType::Pin { axis }, Some(r))
 }
 
 fn plane(name: &str, point: Vector3<f64>, normal: Vector3<f64>) -> SeatPlane {
-    SeatPlane { name: name.into(), plane: Plane::infinite(point, normal).unwrap(), frame: PlaneFrame::Seat }
+    SeatPlane {
+        name: name.into(),
+        plane: ContactPlane::infinite(point, normal).unwrap(),
+        frame: PlaneFrame::Seat,
+    }
 }
 
 /// Seat pan: the plane z = 0, occupant above it (normal -z, ATB z down).
@@ -676,7 +680,7 @@ fn occupant16() -> Assembly {
         BeltDesc {
             name: name.into(),
             points: pts,
-            belt: Belt::free_sliding(law, Belt::span_lengths(&xs), 0.0).unwrap(),
+            belt: BeltLaw::free_sliding(law, BeltLaw::span_lengths(&xs), 0.0).unwrap(),
         }
     };
     let (s, bp) = (
@@ -823,7 +827,7 @@ fn a_body_hanging_in_a_v_belt_carries_its_weight() {
     d.belts = vec![BeltDesc {
         name: "v".into(),
         points,
-        belt: Belt::free_sliding(law, vec![l0 / 2.0; 2], 0.0).unwrap(),
+        belt: BeltLaw::free_sliding(law, vec![l0 / 2.0; 2], 0.0).unwrap(),
     }];
     let rec = run(&Assembly::new(d).unwrap(), &settings(JointMethod::Impulse, 1e-4, 1.0, 0.6)).unwrap();
     let tension = |i: usize| {

@@ -2,7 +2,7 @@
 //! parallelogram) against closed forms: the unit disk cut by polygons, a sphere over an edge, a
 //! tilted ellipsoid's section centre and depth.
 
-use egress::forces::ellipsoid::{Ellipsoid, Plane};
+use egress::forces::ellipsoid::{ContactPlane, PosedEllipsoid};
 use egress::forces::section::{disk_polygon_overlap, plane_ellipsoid_section};
 use nalgebra::{UnitQuaternion, Vector2, Vector3};
 use std::f64::consts::PI;
@@ -51,10 +51,10 @@ fn sphere_over_a_plane_edge_loads_the_clipped_half_section() {
     // radius a = sqrt(R^2 - hc^2) about the origin. The parallelogram is x in [xe, 1], y in [-1, 1].
     let (r, hc) = (0.1f64, 0.06);
     let a = (r * r - hc * hc).sqrt();
-    let s =
-        Ellipsoid::new(Vector3::new(0.0, 0.0, hc), UnitQuaternion::identity(), Vector3::repeat(r)).unwrap();
+    let s = PosedEllipsoid::new(Vector3::new(0.0, 0.0, hc), UnitQuaternion::identity(), Vector3::repeat(r))
+        .unwrap();
     for xe in [-0.2, -0.05, 0.0, 0.03, 0.079] {
-        let plane = Plane::parallelogram(
+        let plane = ContactPlane::parallelogram(
             Vector3::new(xe, -1.0, 0.0),
             Vector3::new(1.0, -1.0, 0.0),
             Vector3::new(xe, 1.0, 0.0),
@@ -63,7 +63,7 @@ fn sphere_over_a_plane_edge_loads_the_clipped_half_section() {
         let plane = if plane.normal.z > 0.0 {
             plane
         } else {
-            Plane::parallelogram(
+            ContactPlane::parallelogram(
                 Vector3::new(xe, -1.0, 0.0),
                 Vector3::new(xe, 1.0, 0.0),
                 Vector3::new(1.0, -1.0, 0.0),
@@ -89,7 +89,7 @@ fn sphere_over_a_plane_edge_loads_the_clipped_half_section() {
         assert!((pen0.point - pen.deepest).norm() < 1e-12);
     }
     // the edge beyond the section: no contact
-    let plane = Plane::parallelogram(
+    let plane = ContactPlane::parallelogram(
         Vector3::new(0.09, 1.0, 0.0),
         Vector3::new(1.0, 1.0, 0.0),
         Vector3::new(0.09, -1.0, 0.0),
@@ -98,7 +98,7 @@ fn sphere_over_a_plane_edge_loads_the_clipped_half_section() {
     let plane = if plane.normal.z > 0.0 {
         plane
     } else {
-        Plane::parallelogram(
+        ContactPlane::parallelogram(
             Vector3::new(0.09, -1.0, 0.0),
             Vector3::new(1.0, -1.0, 0.0),
             Vector3::new(0.09, 1.0, 0.0),
@@ -108,9 +108,14 @@ fn sphere_over_a_plane_edge_loads_the_clipped_half_section() {
     assert!(plane_ellipsoid_section(&plane, &s, 1.0).is_none());
     // not crossing the plane: no contact
     let high =
-        Ellipsoid::new(Vector3::new(0.0, 0.0, 0.2), UnitQuaternion::identity(), Vector3::repeat(r)).unwrap();
-    assert!(plane_ellipsoid_section(&Plane::infinite(Vector3::zeros(), Vector3::z()).unwrap(), &high, 1.0)
-        .is_none());
+        PosedEllipsoid::new(Vector3::new(0.0, 0.0, 0.2), UnitQuaternion::identity(), Vector3::repeat(r))
+            .unwrap();
+    assert!(plane_ellipsoid_section(
+        &ContactPlane::infinite(Vector3::zeros(), Vector3::z()).unwrap(),
+        &high,
+        1.0
+    )
+    .is_none());
 }
 
 #[test]
@@ -120,8 +125,8 @@ fn tilted_ellipsoid_reads_the_depth_below_its_section_centre() {
     let rot = UnitQuaternion::from_euler_angles(0.4, -0.7, 0.25);
     let axes = Vector3::new(0.2, 0.08, 0.12);
     let c = Vector3::new(0.01, -0.02, 0.07);
-    let e = Ellipsoid::new(c, rot, axes).unwrap();
-    let plane = Plane::infinite(Vector3::zeros(), Vector3::z()).unwrap();
+    let e = PosedEllipsoid::new(c, rot, axes).unwrap();
+    let plane = ContactPlane::infinite(Vector3::zeros(), Vector3::z()).unwrap();
     let n = Vector3::z();
     let r = rot.to_rotation_matrix();
     let minv =
@@ -155,13 +160,13 @@ fn tilted_ellipsoid_reads_the_depth_below_its_section_centre() {
 fn section_contact_is_continuous_as_the_ellipsoid_slides_off_an_edge() {
     // A tilted ellipsoid slides in x across the edge x = 0 of the half-plane x <= 0 (as the GEBOD
     // forearms slide on the side-seat planes): the depth falls smoothly to zero, with no jump.
-    let e0 = Ellipsoid::new(
+    let e0 = PosedEllipsoid::new(
         Vector3::zeros(),
         UnitQuaternion::from_euler_angles(0.2, 0.5, -0.3),
         Vector3::new(0.15, 0.05, 0.05),
     )
     .unwrap();
-    let plane = Plane::parallelogram(
+    let plane = ContactPlane::parallelogram(
         Vector3::new(0.0, 1.0, 0.03),
         Vector3::new(0.0, -1.0, 0.03),
         Vector3::new(-1.0, 1.0, 0.03),
@@ -170,7 +175,7 @@ fn section_contact_is_continuous_as_the_ellipsoid_slides_off_an_edge() {
     let plane = if plane.normal.z > 0.0 {
         plane
     } else {
-        Plane::parallelogram(
+        ContactPlane::parallelogram(
             Vector3::new(0.0, 1.0, 0.03),
             Vector3::new(-1.0, 1.0, 0.03),
             Vector3::new(0.0, -1.0, 0.03),
@@ -181,7 +186,7 @@ fn section_contact_is_continuous_as_the_ellipsoid_slides_off_an_edge() {
     let mut max_jump: f64 = 0.0;
     let step = 1e-4;
     for k in -2500..2500 {
-        let e = Ellipsoid { centre: Vector3::new(k as f64 * step, 0.0, 0.0), ..e0 };
+        let e = PosedEllipsoid { centre: Vector3::new(k as f64 * step, 0.0, 0.0), ..e0 };
         let d = plane_ellipsoid_section(&plane, &e, 1.0).map_or(0.0, |p| p.depth);
         if let Some(l) = last {
             max_jump = max_jump.max((d - l).abs());
@@ -191,7 +196,7 @@ fn section_contact_is_continuous_as_the_ellipsoid_slides_off_an_edge() {
     // the depth's slope is bounded by its geometry (a few x the centroid's speed): jumps of the
     // step's order, never the full depth
     let full = plane_ellipsoid_section(
-        &Plane::infinite(Vector3::new(0.0, 0.0, 0.03), Vector3::z()).unwrap(),
+        &ContactPlane::infinite(Vector3::new(0.0, 0.0, 0.03), Vector3::z()).unwrap(),
         &e0,
         1.0,
     )

@@ -2,7 +2,7 @@
 //! the grid method's cell rule on a sphere (whole and cut by a plane), the entire-area method on a
 //! sphere and on a partly exposed ellipsoid, blocking.
 
-use egress::forces::ellipsoid::{Ellipsoid, Plane};
+use egress::forces::ellipsoid::{ContactPlane, PosedEllipsoid};
 use egress::forces::wind::{area_load, grid_load, velocity_pressure_ground, GRID_SHRINK, GRID_STEPS};
 use nalgebra::{UnitQuaternion, Vector3};
 use std::f64::consts::PI;
@@ -12,12 +12,12 @@ fn rel(a: f64, b: f64) -> f64 {
 }
 
 /// A plane far "below" everything (normal +z, point at z = +10 m): every body at z < 10 is exposed.
-fn open_sky() -> Plane {
-    Plane::infinite(Vector3::new(0.0, 0.0, 10.0), Vector3::z()).unwrap()
+fn open_sky() -> ContactPlane {
+    ContactPlane::infinite(Vector3::new(0.0, 0.0, 10.0), Vector3::z()).unwrap()
 }
 
-fn sphere(c: Vector3<f64>, r: f64) -> Ellipsoid {
-    Ellipsoid::new(c, UnitQuaternion::identity(), Vector3::repeat(r)).unwrap()
+fn sphere(c: Vector3<f64>, r: f64) -> PosedEllipsoid {
+    PosedEllipsoid::new(c, UnitQuaternion::identity(), Vector3::repeat(r)).unwrap()
 }
 
 /// Number of grid points `(i, j)` whose ray hits a circle of unit radius, optionally only those with
@@ -74,7 +74,7 @@ fn grid_on_a_sphere_cut_by_a_plane_along_the_wind_loads_the_exposed_cells_only()
     let (r, c) = (0.1, Vector3::zeros());
     let p = Vector3::new(-30e3, 0.0, 0.0);
     for z0 in [-0.095, -0.05, -0.013, 0.0, 0.031, 0.07] {
-        let plane = Plane::infinite(Vector3::new(0.0, 0.0, z0), Vector3::z()).unwrap();
+        let plane = ContactPlane::infinite(Vector3::new(0.0, 0.0, z0), Vector3::z()).unwrap();
         let load = grid_load(&sphere(c, r), &c, &plane, &p, &[]);
         // a sphere's silhouette axes can be any orthonormal pair, so the cell count is checked
         // against the exact exposed silhouette area within the grid's resolution (and exactly below
@@ -93,9 +93,9 @@ fn grid_on_a_sphere_cut_by_a_plane_along_the_wind_loads_the_exposed_cells_only()
     }
     // aligned lattice: an ellipsoid with axes along x, y, z gives silhouette axes along y and z (up to
     // sign and order), so the count is exactly the lattice points with r * (coordinate) <= z0.
-    let e = Ellipsoid::new(c, UnitQuaternion::identity(), Vector3::new(0.2, 0.1, 0.15)).unwrap();
+    let e = PosedEllipsoid::new(c, UnitQuaternion::identity(), Vector3::new(0.2, 0.1, 0.15)).unwrap();
     let z0 = 0.04;
-    let plane = Plane::infinite(Vector3::new(0.0, 0.0, z0), Vector3::z()).unwrap();
+    let plane = ContactPlane::infinite(Vector3::new(0.0, 0.0, z0), Vector3::z()).unwrap();
     let load = grid_load(&e, &c, &plane, &p, &[]);
     let n = lattice_count(|x, _| 0.15 * x <= z0 + 1e-15);
     let n_alt = lattice_count(|_, y| 0.15 * y <= z0 + 1e-15);
@@ -106,7 +106,7 @@ fn grid_on_a_sphere_cut_by_a_plane_along_the_wind_loads_the_exposed_cells_only()
 
 #[test]
 fn a_wholly_sheltered_ellipsoid_gets_no_wind() {
-    let plane = Plane::infinite(Vector3::new(0.0, 0.0, -0.2), Vector3::z()).unwrap();
+    let plane = ContactPlane::infinite(Vector3::new(0.0, 0.0, -0.2), Vector3::z()).unwrap();
     let s = sphere(Vector3::zeros(), 0.1);
     let p = Vector3::new(-30e3, 0.0, 0.0);
     assert_eq!(grid_load(&s, &Vector3::zeros(), &plane, &p, &[]).area, 0.0);
@@ -145,10 +145,10 @@ fn entire_area_method_on_a_sphere_and_on_a_cut_ellipsoid_matches_the_closed_form
     // centre at depth d on the sheltered side: the exposed cap projects onto its section at the
     // plane, an ellipse of area pi a b (1 - d^2 / c^2), centred on the axis at the plane.
     let (a, b, cz) = (0.1, 0.07, 0.2);
-    let e = Ellipsoid::new(c, UnitQuaternion::identity(), Vector3::new(a, b, cz)).unwrap();
+    let e = PosedEllipsoid::new(c, UnitQuaternion::identity(), Vector3::new(a, b, cz)).unwrap();
     for d in [0.0, 0.05, 0.13, 0.19] {
         // exposed side is opposite the normal: normal +z, plane at z = c.z - d (the centre lies d on the +z side)
-        let plane = Plane::infinite(c - Vector3::new(0.0, 0.0, d), Vector3::z()).unwrap();
+        let plane = ContactPlane::infinite(c - Vector3::new(0.0, 0.0, d), Vector3::z()).unwrap();
         let cg = c + Vector3::new(0.01, -0.02, 0.0);
         let load = area_load(&e, &cg, &plane, &p);
         let area = PI * a * b * (1.0 - d * d / (cz * cz));
@@ -170,11 +170,11 @@ fn entire_area_method_on_a_sphere_and_on_a_cut_ellipsoid_matches_the_closed_form
 /// lattice is symmetric under sign flips and swaps of its axes, so any orthogonal pair of
 /// silhouette semi-axes gives the same cells.
 fn grid_load_cell_by_cell(
-    e: &Ellipsoid,
+    e: &PosedEllipsoid,
     cg: &Vector3<f64>,
-    plane: &Plane,
+    plane: &ContactPlane,
     p: &Vector3<f64>,
-    blockers: &[Ellipsoid],
+    blockers: &[PosedEllipsoid],
 ) -> (usize, f64, Vector3<f64>, Vector3<f64>) {
     let e3 = p.normalize();
     let proj = nalgebra::Matrix3::identity() - e3 * e3.transpose();
@@ -190,7 +190,7 @@ fn grid_load_cell_by_cell(
     let u: Vec<Vector3<f64>> =
         order[..2].iter().map(|&k| eig.eigenvectors.column(k) * eig.eigenvalues[k].sqrt()).collect();
     // entry parameter of the ray q + s e3 into ellipsoid b, if it hits
-    let entry = |b: &Ellipsoid, q: &Vector3<f64>| {
+    let entry = |b: &PosedEllipsoid, q: &Vector3<f64>| {
         let z0 = b.rotation.inverse_transform_vector(&(q - b.centre)).component_div(&b.semi_axes);
         let dz = b.rotation.inverse_transform_vector(&e3).component_div(&b.semi_axes);
         let (qa, qb, qc) = (dz.dot(&dz), z0.dot(&dz), z0.dot(&z0) - 1.0);
@@ -235,7 +235,7 @@ fn grid_load_equals_the_cell_by_cell_rule_on_random_ellipsoids_planes_and_blocke
                 rng.gen_range(-3.0..3.0),
                 rng.gen_range(-3.0..3.0),
             ));
-            Ellipsoid::new(c, rot, axes).unwrap()
+            PosedEllipsoid::new(c, rot, axes).unwrap()
         };
         let c = unit(&mut rng) * 0.5;
         let e = ell(&mut rng, c);
@@ -244,10 +244,10 @@ fn grid_load_equals_the_cell_by_cell_rule_on_random_ellipsoids_planes_and_blocke
         let plane = if case % 3 == 0 {
             open_sky()
         } else {
-            Plane::infinite(c + unit(&mut rng) * 0.15, unit(&mut rng).normalize()).unwrap()
+            ContactPlane::infinite(c + unit(&mut rng) * 0.15, unit(&mut rng).normalize()).unwrap()
         };
         let nb = rng.gen_range(0..5);
-        let blockers: Vec<Ellipsoid> = (0..nb)
+        let blockers: Vec<PosedEllipsoid> = (0..nb)
             .map(|_| {
                 let o = unit(&mut rng) * 0.3;
                 ell(&mut rng, c + o)

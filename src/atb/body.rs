@@ -11,7 +11,7 @@
 
 use crate::spec::common::V3;
 use crate::spec::occupant::{
-    EllipsoidSpec, JointKindSpec, JointResistanceSpec, JointSpec, SegmentSpec, SpringSpec,
+    EllipsoidSpec, JointKindSpec, JointResistanceSpec, JointSpec, JointSpringSpec, SegmentSpec,
 };
 use crate::{Error, Result};
 
@@ -94,8 +94,8 @@ impl SegmentCards {
     }
 }
 
-fn spring(v: &[f64]) -> SpringSpec {
-    SpringSpec {
+fn spring(v: &[f64]) -> JointSpringSpec {
+    JointSpringSpec {
         linear_lb_in_per_deg: Some(v[0]),
         quadratic_lb_in_per_deg2: Some(v[1]),
         cubic_lb_in_per_deg3: Some(v[2]),
@@ -141,7 +141,7 @@ impl Body {
             if s[0].fract() != 0.0 {
                 return Err(self.err(c.spring_line, format!("card B.4 joint {} field 1 (flexure linear): {} is negative but not a function number", c.name, s[0])));
             }
-            SpringSpec {
+            JointSpringSpec {
                 linear_lb_in_per_deg: None,
                 quadratic_lb_in_per_deg2: None,
                 cubic_lb_in_per_deg3: None,

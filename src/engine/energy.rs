@@ -8,7 +8,7 @@
 //! conservative and store nothing here: with them the balance is neither constant nor a bound.
 
 use crate::forces::contact::ForceLaw;
-use crate::forces::joint::{AngularSpring, JointKind, JointResistance, JointTorque};
+use crate::forces::joint::{AngularSpring, ElasticLaw, JointTorque, ResistanceLaw};
 
 /// Area under the law's loading function from 0 to deflection `d` [J, or N times unit of `d`].
 #[inline]
@@ -37,14 +37,14 @@ pub fn spring_energy(s: &AngularSpring, angle: f64) -> f64 {
 
 /// Energy \[J\] stored in a joint's springs at the angles reported in `t`.
 #[inline]
-pub fn joint_energy(r: &JointResistance, t: &JointTorque) -> f64 {
+pub fn joint_energy(r: &ResistanceLaw, t: &JointTorque) -> f64 {
     match &r.kind {
-        JointKind::Ball { flexure, torsion } => {
+        ElasticLaw::Ball { flexure, torsion } => {
             spring_energy(flexure, t.flexure) + spring_energy(torsion, t.torsion)
         }
         // the tabulated flexure has no potential (not a gradient field): left out
-        JointKind::BallTable { torsion, .. } => spring_energy(torsion, t.torsion),
-        JointKind::PinTable { .. } => 0.0,
-        JointKind::Pin { spring, .. } => spring_energy(spring, t.flexure),
+        ElasticLaw::BallTable { torsion, .. } => spring_energy(torsion, t.torsion),
+        ElasticLaw::PinTable { .. } => 0.0,
+        ElasticLaw::Pin { spring, .. } => spring_energy(spring, t.flexure),
     }
 }

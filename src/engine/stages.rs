@@ -10,13 +10,13 @@ use nalgebra::{UnitQuaternion, Vector3};
 use crate::engine::energy::{joint_energy, law_energy};
 use crate::engine::state::State;
 use crate::engine::world::World;
-use crate::forces::ellipsoid::{ellipsoid_ellipsoid_from, plane_ellipsoid, Ellipsoid, Plane};
+use crate::forces::ellipsoid::{ellipsoid_ellipsoid_from, plane_ellipsoid, ContactPlane, PosedEllipsoid};
 use crate::forces::joint::JointMotion;
 use crate::forces::section::plane_ellipsoid_section;
 use crate::forces::wind::{area_load, grid_load, velocity_pressure_ground};
 use crate::model::assembly::desc::EdgeRule;
 use crate::model::assembly::desc::{WindBlockerDesc, WindMethod, WindPressureDesc};
-use crate::model::assembly::{Assembly, BeltPoint};
+use crate::model::assembly::{Assembly, ResolvedBeltPoint};
 use crate::model::ground::{GroundFrame, PlaneFrame};
 use crate::model::seat_motion::SeatState;
 use crate::numerics::interp::interpolate_vec3;
@@ -116,18 +116,28 @@ pub fn divergence_check(a: &Assembly, s: &State) -> Result<()> {
 }
 
 /// The plane `p`, fixed in `frame`, in the engine-inertial frame at time `t` [s] with the seat at `seat`.
-fn plane_at(p: &Plane, frame: PlaneFrame, t: f64, seat: &SeatState, ground: &GroundFrame) -> Plane {
+fn plane_at(
+    p: &ContactPlane,
+    frame: PlaneFrame,
+    t: f64,
+    seat: &SeatState,
+    ground: &GroundFrame,
+) -> ContactPlane {
     let r = frame.rotation(seat);
     let at = |x: &Vector3<f64>| frame.point(x, t, seat, ground);
-    Plane { point: at(&p.point), normal: r * p.normal, extent: p.extent.map(|e| e.moved(&r, at(&e.corner))) }
+    ContactPlane {
+        point: at(&p.point),
+        normal: r * p.normal,
+        extent: p.extent.map(|e| e.moved(&r, at(&e.corner))),
+    }
 }
 
 /// Contact ellipsoid `e` of a body in the inertial frame.
 fn ellipsoid_at(
     k: &crate::engine::world::BodyKinematics,
     e: &crate::model::assembly::desc::ContactEllipsoid,
-) -> Ellipsoid {
-    Ellipsoid { centre: k.point(&e.centre), rotation: k.rotation * e.rotation, semi_axes: e.semi_axes }
+) -> PosedEllipsoid {
+    PosedEllipsoid { centre: k.point(&e.centre), rotation: k.rotation * e.rotation, semi_axes: e.semi_axes }
 }
 
 /// [`Stage::Contacts`]. The penetration rate is the approach speed along the normal of the body's
@@ -149,7 +159,7 @@ pub fn contacts(a: &Assembly, s: &mut State) {
         let found = match pc.edges {
             EdgeRule::Section => plane_ellipsoid_section(&plane, &ell, pc.rho),
             EdgeRule::Point => plane_ellipsoid(&plane, &ell, pc.rho),
-            EdgeRule::Unbounded => plane_ellipsoid(&Plane { extent: None, ..plane }, &ell, pc.rho),
+            EdgeRule::Unbounded => plane_ellipsoid(&ContactPlane { extent: None, ..plane }, &ell, pc.rho),
         };
         let Some(pen) = found else {
             pc.law.step(&mut s.plane_contacts[k], 0.0, 0.0);
@@ -199,7 +209,7 @@ fn inv_inertia(a: &Assembly, s: &State, b: usize) -> nalgebra::Matrix3<f64> {
 }
 
 /// [`Stage::JointResistance`]. Viscous joint damping is taken implicitly over the step `dt` \[s\]
-/// ([`crate::forces::joint::JointResistance::torque_implicit`]): explicit damping of the light neck
+/// ([`crate::forces::joint::ResistanceLaw::torque_implicit`]): explicit damping of the light neck
 /// between two damped joints is unstable at dt = 1e-4 s with the ATB 95th male's coefficients.
 pub fn joint_resistance(a: &Assembly, s: &mut State, dt: f64) {
     let d = a.desc();
@@ -236,13 +246,13 @@ pub fn belts(a: &Assembly, s: &mut State) {
         let pts = &a.belt_points()[k];
         for (i, p) in pts.iter().enumerate() {
             s.belt_points[k][i] = match p {
-                BeltPoint::Seat(x) => s.seat.to_inertial(x),
-                BeltPoint::Body(b, x) => s.bodies[*b].point(x),
+                ResolvedBeltPoint::Seat(x) => s.seat.to_inertial(x),
+                ResolvedBeltPoint::Body(b, x) => s.bodies[*b].point(x),
             };
         }
         let vel = |i: usize, x: &Vector3<f64>| match pts[i] {
-            BeltPoint::Seat(_) => s.seat.velocity_at(x),
-            BeltPoint::Body(b, _) => s.bodies[b].velocity_at(x),
+            ResolvedBeltPoint::Seat(_) => s.seat.velocity_at(x),
+            ResolvedBeltPoint::Body(b, _) => s.bodies[b].velocity_at(x),
         };
         let xs = &s.belt_points[k];
         for i in 0..xs.len() - 1 {
@@ -253,7 +263,7 @@ pub fn belts(a: &Assembly, s: &mut State) {
         }
         for (i, p) in pts.iter().enumerate() {
             s.belt_normals[k][i] = match (p, bd.belt.surfaces()[i]) {
-                (BeltPoint::Body(b, x), Some(sf)) => Some(s.bodies[*b].rotation * sf.normal(x)),
+                (ResolvedBeltPoint::Body(b, x), Some(sf)) => Some(s.bodies[*b].rotation * sf.normal(x)),
                 _ => None,
             };
         }
@@ -272,7 +282,7 @@ pub fn belts(a: &Assembly, s: &mut State) {
             .map(|(b, e)| b * law_energy(&bd.belt.law, *e))
             .sum::<f64>();
         for (i, p) in pts.iter().enumerate() {
-            if let BeltPoint::Body(b, _) = p {
+            if let ResolvedBeltPoint::Body(b, _) = p {
                 let (f, x) = (s.belt_forces[k][i], s.belt_points[k][i]);
                 s.add_force_at(*b, &f, &x);
             }
@@ -334,7 +344,7 @@ fn wind_loads(a: &Assembly, s: &mut State) {
                         .map(|&(b, e)| ellipsoid_at(&s.bodies[b], &d.bodies[b].ellipsoids[e])),
                 );
                 blockers.extend(wd.blockers.iter().filter_map(|bl| match bl {
-                    WindBlockerDesc::Seat(e) => Some(Ellipsoid {
+                    WindBlockerDesc::Seat(e) => Some(PosedEllipsoid {
                         centre: s.seat.to_inertial(&e.centre),
                         rotation: s.seat.rotation * e.rotation,
                         semi_axes: e.semi_axes,

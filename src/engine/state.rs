@@ -45,7 +45,7 @@ pub struct State {
     /// Scratch: each wind law's pressure this step, engine-inertial frame \[Pa\].
     pub wind_pressure: Vec<Vector3<f64>>,
     /// Scratch: the blocking ellipsoids of one wind allocation, engine-inertial frame.
-    pub wind_blockers: Vec<crate::forces::ellipsoid::Ellipsoid>,
+    pub wind_blockers: Vec<crate::forces::ellipsoid::PosedEllipsoid>,
     /// This step: elastic energy stored in contacts, belts and joint springs \[J\].
     pub elastic_energy: f64,
     /// Scratch per belt: point positions, inertial frame \[m\].

@@ -45,7 +45,7 @@ pub const SEG_SEG_MAX_ITER: usize = 50;
 
 /// A contact ellipsoid in the world frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Ellipsoid {
+pub struct PosedEllipsoid {
     /// Centre of the ellipsoid, world frame \[m\].
     pub centre: Vector3<f64>,
     /// Rotation from the ellipsoid's principal-axis frame to world.
@@ -54,7 +54,7 @@ pub struct Ellipsoid {
     pub semi_axes: Vector3<f64>,
 }
 
-impl Ellipsoid {
+impl PosedEllipsoid {
     /// An ellipsoid; errors unless every semi-axis is finite and positive and the centre is finite.
     pub fn new(centre: Vector3<f64>, rotation: UnitQuaternion<f64>, semi_axes: Vector3<f64>) -> Result<Self> {
         if let Some(i) = semi_axes.iter().position(|s| !(s.is_finite() && *s > 0.0)) {
@@ -112,7 +112,7 @@ pub fn tangent_basis(n: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
     (t1, n.cross(&t1))
 }
 
-/// Finite extent of a [`Plane`]: the parallelogram `corner + a edge_a + b edge_b`, `a, b` in
+/// Finite extent of a [`ContactPlane`]: the parallelogram `corner + a edge_a + b edge_b`, `a, b` in
 /// `[0, 1]` (ATB card D.2: P1 the corner, P2 - P1 and P3 - P1 the edges; ATB's INPUT_PLANES).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Parallelogram {
@@ -144,7 +144,7 @@ impl Parallelogram {
 
 /// A contact plane: a point, the outward normal and an optional finite extent.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Plane {
+pub struct ContactPlane {
     /// A point on the plane, world frame \[m\].
     pub point: Vector3<f64>,
     /// Outward unit normal, world frame: the force on the ellipsoid acts along `+normal`.
@@ -153,7 +153,7 @@ pub struct Plane {
     pub extent: Option<Parallelogram>,
 }
 
-impl Plane {
+impl ContactPlane {
     /// An unbounded plane through `point` with outward normal `normal` (normalised here). Errors if
     /// the normal is zero or not finite.
     pub fn infinite(point: Vector3<f64>, normal: Vector3<f64>) -> Result<Self> {
@@ -231,7 +231,7 @@ pub struct Penetration {
 /// clamped). Returns `None` when there is no penetration or when the point of force application falls
 /// outside a finite plane.
 #[inline]
-pub fn plane_ellipsoid(plane: &Plane, ell: &Ellipsoid, rho: f64) -> Option<Penetration> {
+pub fn plane_ellipsoid(plane: &ContactPlane, ell: &PosedEllipsoid, rho: f64) -> Option<Penetration> {
     let n = plane.normal.into_inner();
     let h = ell.extent(&n);
     let depth = h - plane.height(&ell.centre);
@@ -249,7 +249,7 @@ pub fn plane_ellipsoid(plane: &Plane, ell: &Ellipsoid, rho: f64) -> Option<Penet
 
 /// Ellipsoid-ellipsoid penetration (support-function depth; see the module documentation). Returns
 /// `None` when the ellipsoids do not overlap. Coincident centres start the search along world x.
-pub fn ellipsoid_ellipsoid(e1: &Ellipsoid, e2: &Ellipsoid) -> Option<Penetration> {
+pub fn ellipsoid_ellipsoid(e1: &PosedEllipsoid, e2: &PosedEllipsoid) -> Option<Penetration> {
     ellipsoid_ellipsoid_from(e1, e2, None)
 }
 
@@ -257,8 +257,8 @@ pub fn ellipsoid_ellipsoid(e1: &Ellipsoid, e2: &Ellipsoid) -> Option<Penetration
 /// towards `e2`) instead of the centre line; the result does not depend on the guess except when
 /// the depth function has several local minima.
 pub fn ellipsoid_ellipsoid_from(
-    e1: &Ellipsoid,
-    e2: &Ellipsoid,
+    e1: &PosedEllipsoid,
+    e2: &PosedEllipsoid,
     guess: Option<Unit<Vector3<f64>>>,
 ) -> Option<Penetration> {
     let delta = e2.centre - e1.centre;

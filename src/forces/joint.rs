@@ -37,9 +37,9 @@
 //! give 4.4e5 lbf in at the stop: neither is a human or dummy joint. The SI constructor
 //! [`AngularSpring::new`] takes both polynomials, so either reading can be built. A negative first
 //! flexure value (ATB "use joint-torque function N", cards E.7) replaces the whole flexure card by a
-//! table of the flexure angle and azimuth: [`JointKind::BallTable`] with a
+//! table of the flexure angle and azimuth: [`ElasticLaw::BallTable`] with a
 //! [`FlexureFunction`] (module [`crate::forces::joint_function`]; its
-//! torque is not conservative and stores no energy); on a pin joint, [`JointKind::PinTable`]. [`AngularSpring::from_atb`] refuses such a value.
+//! torque is not conservative and stores no energy); on a pin joint, [`ElasticLaw::PinTable`]. [`AngularSpring::from_atb`] refuses such a value.
 //!
 //! ## Damping ([`JointDamping`], card B.5)
 //! Viscous `-c_v w_rel` and Coulomb `-T_c min(|w_rel| / w_full, 1) w_rel / |w_rel|` (linear ramp to
@@ -48,7 +48,7 @@
 //! its component along the pin axis.
 //!
 //! ## Output
-//! [`JointResistance::torque`] returns the torque **on the child, in world frame** [N m]; apply the
+//! [`ResistanceLaw::torque`] returns the torque **on the child, in world frame** [N m]; apply the
 //! opposite torque to the parent.
 
 use nalgebra::{Matrix3, Unit, UnitQuaternion, Vector3};
@@ -123,7 +123,7 @@ impl AngularSpring {
     /// From an ATB B.4 card in its own units: `linear` [lbf in/deg], `quadratic` [lbf in/deg^2] and
     /// `cubic` [lbf in/deg^3] (the last two acting past the stop; see the module documentation),
     /// `dissipation` [-] and `stop_deg` \[deg\]. Errors for a negative `linear` (an E.7 function
-    /// reference: build a [`JointKind::BallTable`] instead) and as [`new`](Self::new).
+    /// reference: build an [`ElasticLaw::BallTable`] instead) and as [`new`](Self::new).
     pub fn from_atb(
         linear: f64,
         quadratic: f64,
@@ -136,7 +136,7 @@ impl AngularSpring {
                 SRC,
                 "linear",
                 format!(
-                    "negative value {linear} selects ATB joint-torque function {} (cards E.7), a table, not a spring: use a tabulated flexure (JointKind::BallTable)",
+                    "negative value {linear} selects ATB joint-torque function {} (cards E.7), a table, not a spring: use a tabulated flexure (ElasticLaw::BallTable)",
                     -linear
                 ),
             ));
@@ -219,7 +219,7 @@ impl JointDamping {
 
 /// The elastic part of a joint.
 #[derive(Debug, Clone, PartialEq)]
-pub enum JointKind {
+pub enum ElasticLaw {
     /// Ball-and-socket: flexure and torsion springs.
     Ball {
         /// Spring on the flexure angle.
@@ -254,9 +254,9 @@ pub enum JointKind {
 
 /// A joint's resistance: springs, stops and damping.
 #[derive(Debug, Clone, PartialEq)]
-pub struct JointResistance {
+pub struct ResistanceLaw {
     /// Springs and stops.
-    pub kind: JointKind,
+    pub kind: ElasticLaw,
     /// Viscous and Coulomb damping.
     pub damping: JointDamping,
 }
@@ -300,7 +300,7 @@ fn twist(w: f64, v: &Vector3<f64>, a: &Vector3<f64>) -> (f64, Vector3<f64>) {
     (2.0 * p.atan2(w), (w * w * a + w * v.cross(a) + p * v) / den)
 }
 
-impl JointResistance {
+impl ResistanceLaw {
     /// Resistance torque for the given joint-frame motion; see the module documentation. No
     /// allocation.
     pub fn torque(&self, m: &JointMotion) -> JointTorque {
@@ -336,22 +336,22 @@ impl JointResistance {
         let (w, v) = (q.w, q.vector().into_owned());
         let w_rel = m.parent.inverse_transform_vector(&(m.omega_child - m.omega_parent));
         let (tau, flexure, azimuth, torsion, w_damped) = match &self.kind {
-            JointKind::Ball { flexure, torsion } => {
+            ElasticLaw::Ball { flexure, torsion } => {
                 let (tau, theta, phi, psi) =
                     ball(w, &v, &w_rel, torsion, |theta, _, rate| flexure.torque(theta, rate));
                 (tau, theta, phi, psi, w_rel)
             }
-            JointKind::BallTable { flexure, torsion } => {
+            ElasticLaw::BallTable { flexure, torsion } => {
                 let (tau, theta, phi, psi) =
                     ball(w, &v, &w_rel, torsion, |theta, phi, _| flexure.magnitude(theta, phi));
                 (tau, theta, phi, psi, w_rel)
             }
-            JointKind::Pin { axis, spring } => {
+            ElasticLaw::Pin { axis, spring } => {
                 let (alpha, grad) = twist(w, &v, axis);
                 let tau = -spring.torque(alpha, grad.dot(&w_rel)) * grad;
                 (tau, alpha, 0.0, 0.0, axis.dot(&w_rel) * axis.into_inner())
             }
-            JointKind::PinTable { axis, flexure } => {
+            ElasticLaw::PinTable { axis, flexure } => {
                 let (alpha, grad) = twist(w, &v, axis);
                 let tau = -alpha.signum() * flexure.pin_magnitude(alpha) * grad;
                 (tau, alpha, 0.0, 0.0, axis.dot(&w_rel) * axis.into_inner())

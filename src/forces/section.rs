@@ -24,7 +24,7 @@
 
 use nalgebra::{Matrix2, Vector2, Vector3};
 
-use crate::forces::ellipsoid::{tangent_basis, Ellipsoid, Penetration, Plane};
+use crate::forces::ellipsoid::{tangent_basis, ContactPlane, Penetration, PosedEllipsoid};
 
 /// Smallest clipped area, as a fraction of the unit disk's, that counts as contact.
 pub const MIN_DISK_AREA: f64 = 1e-9;
@@ -80,7 +80,7 @@ pub fn disk_polygon_overlap(poly: &[Vector2<f64>]) -> (f64, Vector2<f64>) {
 /// parallelogram. `deepest` is the surface point below the centroid (the material point whose
 /// approach rate is the penetration rate), `point` the point of force application for `rho` in
 /// `[0, 1]` (clamped).
-pub fn plane_ellipsoid_section(plane: &Plane, ell: &Ellipsoid, rho: f64) -> Option<Penetration> {
+pub fn plane_ellipsoid_section(plane: &ContactPlane, ell: &PosedEllipsoid, rho: f64) -> Option<Penetration> {
     let n = plane.normal.into_inner();
     let height = plane.height(&ell.centre);
     if !(ell.extent(&n) - height > 0.0) {

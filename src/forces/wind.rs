@@ -32,7 +32,7 @@
 
 use nalgebra::{Matrix2, Vector3};
 
-use crate::forces::ellipsoid::{tangent_basis, Ellipsoid, Plane};
+use crate::forces::ellipsoid::{tangent_basis, ContactPlane, PosedEllipsoid};
 
 /// Grid steps from the silhouette centre to its edge (ATB's WIND_GRID uses 10).
 pub const GRID_STEPS: i32 = 10;
@@ -58,7 +58,7 @@ pub struct WindLoad {
 }
 
 /// Whether no part of `e` lies on the exposed side of `plane` (ATB's gate before either method).
-fn wholly_sheltered(e: &Ellipsoid, plane: &Plane) -> bool {
+fn wholly_sheltered(e: &PosedEllipsoid, plane: &ContactPlane) -> bool {
     let n = plane.normal.into_inner();
     plane.height(&e.centre) - e.extent(&n) > 0.0
 }
@@ -81,7 +81,7 @@ struct RayQuadric {
 }
 
 impl RayQuadric {
-    fn new(e: &Ellipsoid, c0: &Vector3<f64>, u: &[Vector3<f64>; 2], e3: &Vector3<f64>) -> Self {
+    fn new(e: &PosedEllipsoid, c0: &Vector3<f64>, u: &[Vector3<f64>; 2], e3: &Vector3<f64>) -> Self {
         let m = e.form();
         let w0 = c0 - e.centre;
         let (me3, mw0) = (m * e3, m * w0);
@@ -180,7 +180,7 @@ impl RayQuadric {
 
 /// The silhouette of `e` along the unit direction `e3`: semi-axis vectors (world frame, perpendicular
 /// to `e3`) of the ellipse the ellipsoid's shadow fills on a plane normal to `e3`.
-fn silhouette(e: &Ellipsoid, e3: &Vector3<f64>) -> [Vector3<f64>; 2] {
+fn silhouette(e: &PosedEllipsoid, e3: &Vector3<f64>) -> [Vector3<f64>; 2] {
     let (t1, t2) = tangent_basis(e3);
     let m = e.form();
     let (mt1, mt2, me3) = (m * t1, m * t2, m * e3);
@@ -251,11 +251,11 @@ pub const MAX_BLOCKERS: usize = 15;
 /// where it decides something: on a partly exposed ellipsoid, or where a blocker that is not wholly
 /// upstream covers the cell.
 pub fn grid_load(
-    e: &Ellipsoid,
+    e: &PosedEllipsoid,
     cg: &Vector3<f64>,
-    plane: &Plane,
+    plane: &ContactPlane,
     p: &Vector3<f64>,
-    blockers: &[Ellipsoid],
+    blockers: &[PosedEllipsoid],
 ) -> WindLoad {
     let pn = p.norm();
     if pn == 0.0 || !pn.is_finite() || wholly_sheltered(e, plane) {
@@ -455,7 +455,7 @@ fn compare_mask(test: impl Fn(usize) -> bool) -> u32 {
 
 /// ATB's entire-area method (see the module documentation): the wind load of pressure `p` [Pa,
 /// world frame] on ellipsoid `e` of a body whose C.G. is at `cg`, exposed beyond `plane`.
-pub fn area_load(e: &Ellipsoid, cg: &Vector3<f64>, plane: &Plane, p: &Vector3<f64>) -> WindLoad {
+pub fn area_load(e: &PosedEllipsoid, cg: &Vector3<f64>, plane: &ContactPlane, p: &Vector3<f64>) -> WindLoad {
     let pn = p.norm();
     if pn == 0.0 || !pn.is_finite() || wholly_sheltered(e, plane) {
         return WindLoad::default();

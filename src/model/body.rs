@@ -97,7 +97,7 @@ pub struct Joint {
 /// ball joint's flexure given by a joint-torque function (`torque_function`; the coefficients, the
 /// dissipation and the stop are then all 0, as ATB discards them).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Spring {
+pub struct JointSpring {
     /// Linear coefficient [N m / rad].
     pub linear_n_m_per_rad: f64,
     /// Quadratic coefficient [N m / rad^2].
@@ -117,9 +117,9 @@ pub struct Spring {
 #[derive(Debug, Clone, PartialEq)]
 pub struct JointResistance {
     /// Flexure (bending) spring.
-    pub flexure: Spring,
+    pub flexure: JointSpring,
     /// Torsion (twist) spring; `None` for pins.
-    pub torsion: Option<Spring>,
+    pub torsion: Option<JointSpring>,
     /// Viscous coefficient [N m s / rad], >= 0.
     pub viscous_n_m_s_per_rad: f64,
     /// Coulomb friction torque [N m], >= 0.

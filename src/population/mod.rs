@@ -15,6 +15,6 @@ pub mod generate;
 pub mod regression;
 pub mod sex;
 
-pub use anthropometry::{Anthropometry, parse_name};
+pub use anthropometry::{parse_name, Anthropometry};
 pub use generate::{generate, occupant, to_ron};
 pub use sex::Sex;

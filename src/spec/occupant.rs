@@ -21,7 +21,7 @@ pub struct OccupantSpec {
     pub segments: Vec<SegmentSpec>,
     /// Joints, each joining a parent segment to a child segment.
     pub joints: Vec<JointSpec>,
-    /// Tabulated joint-torque functions (ATB card E.7), referenced by [`SpringSpec::torque_function`].
+    /// Tabulated joint-torque functions (ATB card E.7), referenced by [`JointSpringSpec::torque_function`].
     #[serde(default)]
     pub torque_functions: Vec<TorqueFunctionSpec>,
     /// Initial seated posture.
@@ -121,9 +121,9 @@ pub struct JointSpec {
 #[serde(deny_unknown_fields)]
 pub struct JointResistanceSpec {
     /// Flexure spring.
-    pub flexure: SpringSpec,
+    pub flexure: JointSpringSpec,
     /// Torsion spring (`None` for pin joints whose deck row is all zero).
-    pub torsion: Option<SpringSpec>,
+    pub torsion: Option<JointSpringSpec>,
     /// Viscous coefficient [in lbf s / deg].
     pub viscous_lb_in_s_per_deg: Option<f64>,
     /// Viscous coefficient [N m s / rad].
@@ -143,7 +143,7 @@ pub struct JointResistanceSpec {
 /// which then discards the card's other flexure values; here: `torque_function: N` and no other field).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct SpringSpec {
+pub struct JointSpringSpec {
     /// Linear coefficient [in lbf / deg].
     pub linear_lb_in_per_deg: Option<f64>,
     /// Quadratic coefficient [in lbf / deg^2].

@@ -1,14 +1,14 @@
 //! The friction balance of one section per step: the closed form where every interior point is
 //! frictionless, otherwise the active set over sticking and slipping points.
 
-use super::{Belt, BeltState, Mode, PointFriction, Section};
+use super::{BeltLaw, BeltState, Mode, PointFriction, Section};
 
 /// Tolerance on every friction condition, relative to the largest tension in the section.
 const TOL_REL: f64 = 1e-10;
 /// Absolute floor of that tolerance [N].
 const TOL_ABS_N: f64 = 1e-9;
 
-impl Belt {
+impl BeltLaw {
     /// A frictionless section: equal strain `(sum L - sum B) / sum B` in every span, reference
     /// lengths shared in proportion to the span lengths (when the section has any length).
     pub(super) fn closed_form(&self, st: &mut BeltState, si: usize, sec: &Section, length_rates: &[f64]) {

@@ -1,9 +1,9 @@
 //! The tension solve of one cluster (spans joined by slipping points, total material fixed): a
 //! span's reference length for a tension, the cluster's monotone root, and the Illinois root finder.
 
-use super::{Belt, BeltState};
+use super::{BeltLaw, BeltState};
 
-impl Belt {
+impl BeltLaw {
     /// Tension [N] of span `k` at strain `e` [-], from the span's history at the step's start (the
     /// history is not advanced) and this step's strain rate.
     fn tension_of_strain(&self, st: &BeltState, k: usize, e: f64) -> f64 {

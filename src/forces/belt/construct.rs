@@ -1,13 +1,13 @@
-//! Building a belt: the checks of [`Belt::new`] and its variants (surfaces, carried-over reference
+//! Building a belt: the checks of [`BeltLaw::new`] and its variants (surfaces, carried-over reference
 //! lengths, free sliding), its accessors and polyline lengths, and the state at the start of a run.
 
 use nalgebra::Vector3;
 
-use super::{Belt, BeltState, BeltSurface, Mode, PointFriction, Section};
+use super::{BeltLaw, BeltState, BeltSurface, Mode, PointFriction, Section};
 use crate::forces::contact::{ContactState, ForceLaw};
 use crate::{Error, Result};
 
-impl Belt {
+impl BeltLaw {
     /// A belt with `span_lengths_m[k]` the length of span `k` at t = 0 \[m\] (each finite and `> 0`),
     /// `slack` \[m\] (finite, `> -sum`), and `friction[i]` for point `i` (one more than the spans; the
     /// two ends must be [`PointFriction::Locked`]; every `mu` finite and `>= 0`). Errors name the

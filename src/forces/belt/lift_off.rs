@@ -3,9 +3,9 @@
 
 use nalgebra::Vector3;
 
-use super::{Belt, BeltState};
+use super::{BeltLaw, BeltState};
 
-impl Belt {
+impl BeltLaw {
     /// Decide which points are in play this step (`st.play`): ATB's stack walk (module
     /// documentation). Without normals every point is in play.
     pub(super) fn update_play(

@@ -67,7 +67,7 @@
 //!
 //! ## Lift-off and return of points (ATB `HBPLAY`)
 //! An interior point with friction (not [`PointFriction::Locked`]) that lies on a body ellipsoid
-//! ([`Belt::with_surfaces`]) **lifts off** when the belt no longer bends into the surface there:
+//! ([`BeltLaw::with_surfaces`]) **lifts off** when the belt no longer bends into the surface there:
 //! with `n` the outward normal at the point (the ellipsoid's quadratic form times the point's offset
 //! from its centre) and `u_in`, `u_out` the unit vectors of the spans arriving at and leaving it,
 //! the point is out of play when `n . (u_out - u_in) >= 0`. Which points are in play is decided
@@ -156,7 +156,7 @@ struct Section {
 
 /// A belt's force law, its t = 0 span lengths, slack and point friction.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Belt {
+pub struct BeltLaw {
     /// Span tension \[N\] versus span strain [-] (hysteretic, or rate-dependent in strain rate [1/s]).
     pub law: ForceLaw,
     /// Initial slack \[m\] (ATB `XLONG`); negative = pretension. `slack > -sum(span_lengths)`.
@@ -200,7 +200,7 @@ enum Mode {
 }
 
 /// The state of one belt carried between steps, plus its per-step scratch (no allocation per step).
-/// Create it with [`Belt::initial_state`].
+/// Create it with [`BeltLaw::initial_state`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct BeltState {
     /// Reference length of each span [m].

@@ -3,9 +3,9 @@
 
 use nalgebra::Vector3;
 
-use super::{Belt, BeltState, BeltTensions};
+use super::{BeltLaw, BeltState, BeltTensions};
 
-impl Belt {
+impl BeltLaw {
     /// One step: balance friction at the points (moving reference length between spans), advance
     /// every span's history and compute the forces. `points` are the belt points in order (world
     /// frame \[m\]); `length_rates[k]` is `dL_k/dt` [m/s], used only by a rate-dependent law. Writes

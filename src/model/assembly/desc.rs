@@ -4,10 +4,10 @@
 
 use nalgebra::{Unit, UnitQuaternion, Vector3};
 
-use crate::forces::belt::Belt;
+use crate::forces::belt::BeltLaw;
 use crate::forces::contact::{ForceLaw, Friction};
-use crate::forces::ellipsoid::Plane;
-use crate::forces::joint::JointResistance;
+use crate::forces::ellipsoid::ContactPlane;
+use crate::forces::joint::ResistanceLaw;
 use crate::model::ground::{GroundFrame, PlaneFrame};
 use crate::model::seat_motion::SeatMotion;
 
@@ -83,7 +83,7 @@ pub struct JointDesc {
     pub kind: JointType,
     /// Resistance torques (springs, stops, damping), or `None` for a free joint. Its kind must match
     /// `kind` (ball springs on a ball joint; a pin spring about the same axis on a pin joint).
-    pub resistance: Option<JointResistance>,
+    pub resistance: Option<ResistanceLaw>,
 }
 
 /// A named contact plane fixed in the seat.
@@ -92,7 +92,7 @@ pub struct SeatPlane {
     /// Unique name (e.g. "seat pan").
     pub name: String,
     /// The plane in the seat frame \[m\]; its normal points to the occupant's side.
-    pub plane: Plane,
+    pub plane: ContactPlane,
     /// The body the plane is fixed in (the seat, the aircraft: floor, rudder pedals, or the
     /// ground); `plane` is given in that frame as [`PlaneFrame`] describes.
     pub frame: PlaneFrame,
@@ -183,7 +183,7 @@ pub struct BeltDesc {
     /// Points in order along the belt (at least 2).
     pub points: Vec<BeltPointDesc>,
     /// Tension law in strain, reference length and slack.
-    pub belt: Belt,
+    pub belt: BeltLaw,
 }
 
 /// Everything an assembly is made of, before validation.
@@ -263,7 +263,7 @@ pub struct WindDesc {
     /// Area method.
     pub method: WindMethod,
     /// Wind plane, given in `plane_frame` (see [`PlaneFrame`]); the side opposite its normal is exposed.
-    pub plane: Plane,
+    pub plane: ContactPlane,
     /// Frame the wind plane is fixed in.
     pub plane_frame: PlaneFrame,
     /// Index into [`AssemblyDesc::wind_pressures`](super::desc::AssemblyDesc::wind_pressures).

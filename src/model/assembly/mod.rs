@@ -6,8 +6,8 @@
 //! the seat frame and every body frame follow ATB (x forward, y right, z down); every body frame has
 //! its origin at the body's C.G.
 //!
-//! The description's types are in [`desc`] (bodies, joints, seat, contacts, belts, the whole
-//! [`desc::AssemblyDesc`]) and [`wind`] (windblast pressure laws and allocations); this module holds
+//! The description's types are in [`desc`] (bodies, joints, seat, contacts, belts, windblast pressure
+//! laws and allocations, the whole [`desc::AssemblyDesc`]); this module holds
 //! the validated [`Assembly`] and its index-resolved parts, and `resolve` its constructor
 //! [`Assembly::new`] (name resolution and checks).
 
@@ -20,7 +20,7 @@ use crate::model::assembly::desc::AssemblyDesc;
 
 /// A resolved wind allocation: body indices.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Wind {
+pub struct ResolvedWind {
     /// Index of the loaded body.
     pub body: usize,
     /// Blockers on bodies: `(body, ellipsoid)`; seat blockers stay in the description.
@@ -29,7 +29,7 @@ pub struct Wind {
 
 /// A resolved joint.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Joint {
+pub struct ResolvedJoint {
     /// Index of the parent body.
     pub parent: usize,
     /// Index of the child body.
@@ -41,7 +41,7 @@ pub struct Joint {
 
 /// A resolved belt point.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum BeltPoint {
+pub enum ResolvedBeltPoint {
     /// Fixed in the seat, seat frame \[m\].
     Seat(Vector3<f64>),
     /// Fixed in body `.0`, body frame \[m\].
@@ -52,13 +52,13 @@ pub enum BeltPoint {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Assembly {
     desc: AssemblyDesc,
-    joints: Vec<Joint>,
+    joints: Vec<ResolvedJoint>,
     /// Joint indices ordered parent before child (breadth-first from the root).
     joint_order: Vec<usize>,
     plane_contacts: Vec<(usize, usize)>,
     ellipsoid_contacts: Vec<(usize, usize)>,
-    belt_points: Vec<Vec<BeltPoint>>,
-    wind: Vec<Wind>,
+    belt_points: Vec<Vec<ResolvedBeltPoint>>,
+    wind: Vec<ResolvedWind>,
     /// Per wind pressure: the body whose velocity makes it (`None`: the seat or a table).
     wind_sources: Vec<Option<usize>>,
 }
@@ -73,7 +73,7 @@ impl Assembly {
     }
 
     /// Resolved joints, in the order of [`AssemblyDesc::joints`].
-    pub fn joints(&self) -> &[Joint] {
+    pub fn joints(&self) -> &[ResolvedJoint] {
         &self.joints
     }
 
@@ -93,12 +93,12 @@ impl Assembly {
     }
 
     /// Resolved points of each belt.
-    pub fn belt_points(&self) -> &[Vec<BeltPoint>] {
+    pub fn belt_points(&self) -> &[Vec<ResolvedBeltPoint>] {
         &self.belt_points
     }
 
     /// Resolved wind allocations, in the order of [`AssemblyDesc::wind`].
-    pub fn wind(&self) -> &[Wind] {
+    pub fn wind(&self) -> &[ResolvedWind] {
         &self.wind
     }
 

@@ -5,10 +5,10 @@ use std::collections::HashMap;
 
 use nalgebra::Vector3;
 
-use crate::forces::joint::JointKind;
+use crate::forces::joint::ElasticLaw;
 use crate::model::assembly::desc::{AssemblyDesc, BeltPointDesc, BodyDesc, JointDesc, JointType};
 use crate::model::assembly::desc::{WindBlockerDesc, WindMethod, WindPressureDesc};
-use crate::model::assembly::{Assembly, BeltPoint, Joint, Wind, JOINT_GAP_TOL};
+use crate::model::assembly::{Assembly, ResolvedBeltPoint, ResolvedJoint, ResolvedWind, JOINT_GAP_TOL};
 use crate::{Error, Result};
 
 fn index_of<'a>(names: impl Iterator<Item = &'a str>) -> HashMap<&'a str, usize> {
@@ -97,7 +97,7 @@ impl Assembly {
                     given
                 }
             };
-            joints.push(Joint { parent: p, child: c, frame_in_child });
+            joints.push(ResolvedJoint { parent: p, child: c, frame_in_child });
         }
         let joint_order = tree_order(&joints, desc.bodies.len()).map_err(|b| {
             bad(
@@ -161,9 +161,11 @@ impl Assembly {
                     match p {
                         BeltPointDesc::Seat(a) => anchor_ix
                             .get(a.as_str())
-                            .map(|&ai| BeltPoint::Seat(desc.seat.anchors[ai].point))
+                            .map(|&ai| ResolvedBeltPoint::Seat(desc.seat.anchors[ai].point))
                             .ok_or_else(|| bad(field, format!("no seat anchor `{a}`"))),
-                        BeltPointDesc::Body(b, x) if finite3(x) => Ok(BeltPoint::Body(body(field, b)?, *x)),
+                        BeltPointDesc::Body(b, x) if finite3(x) => {
+                            Ok(ResolvedBeltPoint::Body(body(field, b)?, *x))
+                        }
                         BeltPointDesc::Body(..) => Err(bad(field, "point is not finite".into())),
                     }
                 })
@@ -226,7 +228,7 @@ impl Assembly {
                     body_blockers.push((bb, *e));
                 }
             }
-            wind.push(Wind { body: b, body_blockers });
+            wind.push(ResolvedWind { body: b, body_blockers });
         }
         if !(finite3(&desc.ground.velocity)) {
             return Err(bad("ground.velocity".into(), "not finite".into()));
@@ -270,12 +272,12 @@ fn validate_body(b: &BodyDesc) -> std::result::Result<(), String> {
 
 fn validate_resistance(jd: &JointDesc) -> std::result::Result<(), String> {
     match (&jd.kind, jd.resistance.as_ref().map(|r| &r.kind)) {
-        (_, None) | (JointType::Ball, Some(JointKind::Ball { .. } | JointKind::BallTable { .. })) => Ok(()),
+        (_, None) | (JointType::Ball, Some(ElasticLaw::Ball { .. } | ElasticLaw::BallTable { .. })) => Ok(()),
         (
             JointType::Pin { axis },
-            Some(JointKind::Pin { axis: ra, .. } | JointKind::PinTable { axis: ra, .. }),
+            Some(ElasticLaw::Pin { axis: ra, .. } | ElasticLaw::PinTable { axis: ra, .. }),
         ) if (axis.into_inner() - ra.into_inner()).norm() < 1e-9 => Ok(()),
-        (JointType::Pin { .. }, Some(JointKind::Pin { .. } | JointKind::PinTable { .. })) => {
+        (JointType::Pin { .. }, Some(ElasticLaw::Pin { .. } | ElasticLaw::PinTable { .. })) => {
             Err(format!("joint `{}`: resistance pin axis differs from the joint's axis", jd.name))
         }
         _ => Err(format!("joint `{}`: resistance kind does not match the joint kind", jd.name)),
@@ -283,7 +285,7 @@ fn validate_resistance(jd: &JointDesc) -> std::result::Result<(), String> {
 }
 
 /// Joint indices breadth-first from body 0, or the index of a body not reached.
-fn tree_order(joints: &[Joint], n_bodies: usize) -> std::result::Result<Vec<usize>, usize> {
+fn tree_order(joints: &[ResolvedJoint], n_bodies: usize) -> std::result::Result<Vec<usize>, usize> {
     let mut reached = vec![false; n_bodies];
     reached[0] = true;
     let mut order = Vec::with_capacity(joints.len());

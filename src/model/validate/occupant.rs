@@ -8,9 +8,9 @@ use nalgebra::{Rotation3, Vector3};
 
 use super::ctx::{vec3, Ctx};
 use super::ROOT;
-use crate::model::body::{Joint, JointKind, JointResistance, Posture, Segment, Spring};
+use crate::model::body::{Joint, JointKind, JointResistance, JointSpring, Posture, Segment};
 use crate::spec::occupant::{
-    JointKindSpec, JointResistanceSpec, JointSpec, PostureFrameSpec, PostureSpec, SpringSpec,
+    JointKindSpec, JointResistanceSpec, JointSpec, JointSpringSpec, PostureFrameSpec, PostureSpec,
 };
 use crate::units::{DEG, INCH, LBF_IN};
 use crate::Result;
@@ -20,10 +20,10 @@ use crate::Result;
 fn spring(
     ctx: &Ctx,
     path: &str,
-    s: &SpringSpec,
+    s: &JointSpringSpec,
     torque_ids: &HashMap<u32, usize>,
     function_refused: Option<&str>,
-) -> Result<Spring> {
+) -> Result<JointSpring> {
     if let Some(id) = s.torque_function {
         let field = format!("{path}torque_function");
         if let Some(why) = function_refused {
@@ -49,7 +49,7 @@ fn spring(
                 format!("the card names joint-torque function {id}, which replaces the whole flexure card (ATB discards its other values): remove `{name}`"),
             ));
         }
-        return Ok(Spring {
+        return Ok(JointSpring {
             linear_n_m_per_rad: 0.0,
             quadratic_n_m_per_rad2: 0.0,
             cubic_n_m_per_rad3: 0.0,
@@ -83,7 +83,7 @@ fn spring(
     if !(0.0..=1.0).contains(&ed) {
         return Err(ctx.err(format!("{path}energy_dissipation"), format!("must be in [0, 1], got {ed}")));
     }
-    Ok(Spring {
+    Ok(JointSpring {
         linear_n_m_per_rad: lin.si,
         quadratic_n_m_per_rad2: quad.si,
         cubic_n_m_per_rad3: cub.si,

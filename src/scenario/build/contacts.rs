@@ -5,7 +5,7 @@ use nalgebra::Vector3;
 
 use super::laws::{friction, law};
 use super::occupant::EllipsoidIndex;
-use crate::forces::ellipsoid::Plane;
+use crate::forces::ellipsoid::ContactPlane;
 use crate::model::assembly::desc::{EdgeRule, EllipsoidContactDesc, PlaneContactDesc, SeatPlane};
 use crate::model::body::{PlaneOwner, Seat};
 use crate::model::ground::PlaneFrame;
@@ -35,7 +35,7 @@ pub(super) fn seat_planes(seat: &Seat, src: &str) -> Result<(Vec<SeatPlane>, Vec
         } else {
             (to_seat(&p.origin_m), to_seat(&(p.origin_m + p.edge_a_m)), to_seat(&(p.origin_m + p.edge_b_m)))
         };
-        let plane = Plane::parallelogram(p1, p2, p3)
+        let plane = ContactPlane::parallelogram(p1, p2, p3)
             .map_err(|e| Error::invalid(src, format!("seat plane {}", p.id), e.to_string()))?;
         let sp = SeatPlane { name: format!("{} {}", p.id, p.name.trim()), plane, frame };
         if roles[k].role == PlaneRole::Cushion {

@@ -4,7 +4,7 @@
 use nalgebra::Matrix3;
 
 use super::laws::seat_function;
-use crate::forces::belt::{Belt, BeltSurface, PointFriction};
+use crate::forces::belt::{BeltLaw, BeltSurface, PointFriction};
 use crate::forces::contact::ForceLaw;
 use crate::forces::function::ForceFunction;
 use crate::model::assembly::desc::{BeltDesc, BeltPointDesc, SeatAnchor};
@@ -72,7 +72,7 @@ pub(super) fn harness(
                 .collect();
             let f = |i: usize| seat_function(seat, &spec.seat, i, 1.0);
             let stretch = seat_function(seat, &spec.seat, b.force_strain, spec.belt_stiffness_scale)?;
-            let spans = Belt::span_lengths(&xs);
+            let spans = BeltLaw::span_lengths(&xs);
             let slack = match spec.belt_pretension_n {
                 Some(t) => pretension_slack(&stretch, t, spans.iter().sum())
                     .map_err(|e| Error::invalid(src, format!("belt {}", b.name), e))?,
@@ -105,7 +105,7 @@ pub(super) fn harness(
                     ),
                 ));
             }
-            let belt = Belt::new(bl, spans, slack, friction)
+            let belt = BeltLaw::new(bl, spans, slack, friction)
                 .and_then(|belt| if spec.belt_lift_off { belt.with_surfaces(surfaces) } else { Ok(belt) })
                 .map_err(|e| Error::invalid(&spec.seat, format!("belt {}", b.name), e.to_string()))?;
             belts.push(BeltDesc { name: b.name.clone(), points: pts, belt });

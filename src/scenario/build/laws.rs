@@ -4,7 +4,7 @@
 use crate::forces::contact::{ForceLaw, Friction};
 use crate::forces::function::ForceFunction;
 use crate::forces::joint::AngularSpring;
-use crate::model::body::{ContactLaw as BodyLaw, Form, Function, Seat, Spring as BodySpring};
+use crate::model::body::{ContactLaw as BodyLaw, Form, Function, JointSpring as BodySpring, Seat};
 use crate::{Error, Result};
 
 fn force_function(f: &Function, y_scale: f64) -> Result<ForceFunction> {

@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 
 use super::laws::spring;
 use super::quat;
-use crate::forces::joint::{AngularSpring, JointDamping, JointKind, JointResistance};
+use crate::forces::joint::{AngularSpring, ElasticLaw, JointDamping, ResistanceLaw};
 use crate::model::assembly::desc::{BodyDesc, ContactEllipsoid, JointDesc, JointType};
 use crate::model::body::JointKind as BodyJointKind;
 use crate::model::body::{Occupant, Posture, Seat};
@@ -137,9 +137,9 @@ pub(super) fn joints(spec: &ScenarioSpec, occ: &Occupant, notes: &mut Vec<String
                 let kind = match r.flexure.torque_function {
                     Some(k) => {
                         e7.push(format!("{} (function {})", j.name, occ.torque_functions[k].id));
-                        JointKind::BallTable { flexure: occ.torque_functions[k].table.clone(), torsion }
+                        ElasticLaw::BallTable { flexure: occ.torque_functions[k].table.clone(), torsion }
                     }
-                    None => JointKind::Ball { flexure: spring(&r.flexure)?, torsion },
+                    None => ElasticLaw::Ball { flexure: spring(&r.flexure)?, torsion },
                 };
                 (JointType::Ball, kind)
             }
@@ -147,12 +147,12 @@ pub(super) fn joints(spec: &ScenarioSpec, occ: &Occupant, notes: &mut Vec<String
                 let kind = match r.flexure.torque_function {
                     Some(k) => {
                         e7.push(format!("{} (function {}, pin)", j.name, occ.torque_functions[k].id));
-                        JointKind::PinTable {
+                        ElasticLaw::PinTable {
                             axis: Vector3::y_axis(),
                             flexure: occ.torque_functions[k].table.clone(),
                         }
                     }
-                    None => JointKind::Pin { axis: Vector3::y_axis(), spring: spring(&r.flexure)? },
+                    None => ElasticLaw::Pin { axis: Vector3::y_axis(), spring: spring(&r.flexure)? },
                 };
                 (JointType::Pin { axis: Vector3::y_axis() }, kind)
             }
@@ -169,7 +169,7 @@ pub(super) fn joints(spec: &ScenarioSpec, occ: &Occupant, notes: &mut Vec<String
                 JointNeutral::Posture => None,
             },
             kind,
-            resistance: Some(JointResistance { kind: res_kind, damping }),
+            resistance: Some(ResistanceLaw { kind: res_kind, damping }),
         });
     }
     if !e7.is_empty() {
