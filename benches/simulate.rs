@@ -50,7 +50,7 @@ fn benches(c: &mut Criterion) {
         })
     });
     let mut sm = s;
-    sm.method = egress::engine::world::JointMethod::Multibody;
+    sm.method = egress::spec::choice::JointMethod::Multibody;
     sm.duration_s = 0.05;
     g.bench_function("aces2_gebod50m_0.05s_dt1e-4_multibody", |b| {
         b.iter(|| run(&settled.assembly, &sm).unwrap())

@@ -1,12 +1,13 @@
 //! Occupant and seat data: the built-in RON files against independent numbers, and bad input rejected cleanly.
 
 use egress::model::body::EjectionConfig;
-use egress::model::body::{BeltPointFriction, ContactLaw, JointKind, PlaneOwner, Quantity};
+use egress::model::body::{BeltPointFriction, ContactLaw, JointKind, Quantity};
 use egress::model::load::{
     builtin_occupant, builtin_seat, load_occupant, load_occupant_str, load_seat_str, BUILTIN_OCCUPANTS,
     BUILTIN_SEATS,
 };
 use egress::model::pulse::Pulse;
+use egress::spec::choice::PlaneOwner;
 use egress::units::{DEG, FOOT, G, INCH, LBF, LBF_IN, LB_MASS};
 use egress::Error;
 

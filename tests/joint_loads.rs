@@ -6,7 +6,6 @@
 //! forward of the joint, statics gives the flexion moment `m_up g` x the lever arm.
 
 use egress::engine::run::{run, Settings};
-use egress::engine::world::JointMethod;
 use egress::forces::contact::{ForceLaw, Friction};
 use egress::forces::ellipsoid::ContactPlane;
 use egress::forces::joint::{AngularSpring, ElasticLaw, JointDamping, ResistanceLaw};
@@ -15,9 +14,11 @@ use egress::model::assembly::desc::{
     SeatPlane,
 };
 use egress::model::assembly::Assembly;
-use egress::model::ground::{GroundFrame, PlaneFrame};
+use egress::model::ground::GroundFrame;
 use egress::model::seat_motion::SeatMotion;
 use egress::outputs::loads::{accelerometer, body_accel, joint_load};
+use egress::spec::choice::JointMethod;
+use egress::spec::choice::PlaneOwner;
 use nalgebra::{UnitQuaternion, Vector3};
 
 const G: f64 = 9.80665;
@@ -72,7 +73,7 @@ fn two_bodies(
             planes: vec![SeatPlane {
                 name: "pan".into(),
                 plane: ContactPlane::infinite(Vector3::zeros(), Vector3::new(0.0, 0.0, -1.0)).unwrap(),
-                frame: PlaneFrame::Seat,
+                frame: PlaneOwner::Seat,
             }],
             anchors: vec![],
         },

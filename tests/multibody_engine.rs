@@ -7,7 +7,6 @@
 
 use egress::engine::record::Record;
 use egress::engine::run::{run, Settings};
-use egress::engine::world::JointMethod;
 use egress::forces::belt::BeltLaw;
 use egress::forces::contact::{ForceLaw, Friction};
 use egress::forces::ellipsoid::ContactPlane;
@@ -19,8 +18,10 @@ use egress::model::assembly::desc::{
     JointDesc, JointType, PlaneContactDesc, SeatAnchor, SeatDesc, SeatPlane,
 };
 use egress::model::assembly::Assembly;
-use egress::model::ground::{GroundFrame, PlaneFrame};
+use egress::model::ground::GroundFrame;
 use egress::model::seat_motion::{LinearFrame, SeatMotion};
+use egress::spec::choice::JointMethod;
+use egress::spec::choice::PlaneOwner;
 use egress::Error;
 use nalgebra::{Unit, UnitQuaternion, Vector3};
 use rayon::prelude::*;
@@ -94,7 +95,7 @@ fn plane(name: &str, point: Vector3<f64>, normal: Vector3<f64>) -> SeatPlane {
     SeatPlane {
         name: name.into(),
         plane: ContactPlane::infinite(point, normal).unwrap(),
-        frame: PlaneFrame::Seat,
+        frame: PlaneOwner::Seat,
     }
 }
 

@@ -19,6 +19,8 @@ use crate::atb::body::{Body, JointCards, SegmentCards};
 use crate::atb::deck::{Card, Cursor, Deck};
 use crate::atb::origin::{self as o, Origins, Place};
 use crate::model::validate;
+use crate::spec::choice::PlaneOwner;
+use crate::spec::choice::WindMethod;
 use crate::spec::common::V3;
 use crate::spec::occupant::{
     OccupantSpec, OrientationSpec, PostureFrameSpec, PostureSpec, TorqueFunctionSpec, TorqueRowSpec,
@@ -26,9 +28,8 @@ use crate::spec::occupant::{
 use crate::spec::pulse::{MotionReferenceSpec, PulseSpec, TableInterpolationSpec, TablePulseSpec};
 use crate::spec::seat::{
     BeltPointFrictionSpec, BeltPointSpec, BeltSpec, BeltSurfaceSpec, ExtraEllipsoidSpec, FormSpec,
-    FunctionSpec, HarnessSpec, LawSpec, PlaneContactSpec, PlaneOwnerSpec, PlaneSpec, PoseSpec, SeatSpec,
-    SegmentContactSpec, UnitSpec, WindAllocationSpec, WindBlockerSpec, WindLawSpec, WindMethodSpec,
-    WindPressureSpec, WindSpec,
+    FunctionSpec, HarnessSpec, LawSpec, PlaneContactSpec, PlaneSpec, PoseSpec, SeatSpec, SegmentContactSpec,
+    UnitSpec, WindAllocationSpec, WindBlockerSpec, WindLawSpec, WindPressureSpec, WindSpec,
 };
 use crate::units::DEG;
 use crate::{Error, Result};
@@ -189,7 +190,7 @@ struct Reader<'a> {
     /// The units each function's uses imply, and the first use.
     roles: BTreeMap<u32, (UnitSpec, UnitSpec, String)>,
     /// The frame each plane is fixed in, and the line that says so.
-    owners: BTreeMap<u32, (PlaneOwnerSpec, usize)>,
+    owners: BTreeMap<u32, (PlaneOwner, usize)>,
     cur: Cursor<'a>,
 }
 
@@ -597,7 +598,7 @@ impl<'a> Reader<'a> {
     }
 
     /// Plane `p` is fixed in `owner` (field `i` of `c` says so).
-    fn own(&mut self, c: &Card, i: usize, p: u32, owner: PlaneOwnerSpec) -> Result<()> {
+    fn own(&mut self, c: &Card, i: usize, p: u32, owner: PlaneOwner) -> Result<()> {
         match self.owners.get(&p) {
             Some(&(o, line)) if o != owner => Err(c.error(
                 i,
@@ -935,9 +936,9 @@ impl<'a> Reader<'a> {
             let pseg = count(&c, 1, "plane segment")?;
             self.use_segment(&c, 1, pseg)?;
             let owner = match self.kind(pseg) {
-                Seg::Seat => PlaneOwnerSpec::Seat,
-                Seg::Aircraft => PlaneOwnerSpec::Aircraft,
-                Seg::Ground => PlaneOwnerSpec::Ground,
+                Seg::Seat => PlaneOwner::Seat,
+                Seg::Aircraft => PlaneOwner::Aircraft,
+                Seg::Ground => PlaneOwner::Ground,
                 _ => {
                     return Err(refuse(
                         &c,
@@ -1012,7 +1013,7 @@ impl<'a> Reader<'a> {
                 ));
             }
             let plane = id(&b, 3, "wind plane")?;
-            self.own(&b, 2, plane, PlaneOwnerSpec::Ground)?;
+            self.own(&b, 2, plane, PlaneOwner::Ground)?;
             b.zero(5, "drag coefficient function", "a drag-coefficient function (not imported)")?;
             let nblock = count(&b, 6, "blocking")?;
             let path = format!("wind.allocations[{}].", out.len());
@@ -1035,7 +1036,7 @@ impl<'a> Reader<'a> {
             out.push(WindAllocationSpec {
                 segment,
                 ellipsoid: self.ellipsoid(&b, 1, k)?,
-                method: if signed < 0 { WindMethodSpec::Grid } else { WindMethodSpec::EntireArea },
+                method: if signed < 0 { WindMethod::Grid } else { WindMethod::EntireArea },
                 plane,
                 pressure: id(&b, 4, "wind function")?,
                 drag: None,
@@ -1513,7 +1514,7 @@ impl Reader<'_> {
                     notes.push(format!(
                         "Plane {id} \"{name}\": no allocation uses it; fixed in the aircraft by rule."
                     ));
-                    PlaneOwnerSpec::Aircraft
+                    PlaneOwner::Aircraft
                 });
                 PlaneSpec { id, name, owner, points_in: Some(points), points_m: None, role: None }
             })

@@ -11,8 +11,9 @@ use crate::io::ron::parse_ron;
 use crate::io::temp_name::user_path;
 use crate::paper::pulse::TowerStats;
 use crate::scenario::provenance::Provenance;
+use crate::spec::choice::JointMethod;
 use crate::spec::keys;
-use crate::spec::scenario::{Method, PulseChoice, ScenarioSpec, DEFAULT_OCCUPANT, DEFAULT_SEAT};
+use crate::spec::scenario::{PulseChoice, ScenarioSpec, DEFAULT_OCCUPANT, DEFAULT_SEAT};
 use crate::studies::compare::FitWindow;
 use crate::{Error, Result};
 
@@ -162,7 +163,7 @@ impl ScenarioArgs {
             spec.duration_s = d;
         }
         if let Some(m) = &self.method {
-            spec.method = if m == "multibody" { Method::Multibody } else { Method::Impulse };
+            spec.method = if m == "multibody" { JointMethod::Multibody } else { JointMethod::Impulse };
         }
         self.overrides.apply_checked(spec)
     }

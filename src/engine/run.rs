@@ -5,8 +5,9 @@ use nalgebra::Vector3;
 use crate::engine::record::Record;
 use crate::engine::stages::{self, Stage, STAGES};
 use crate::engine::state::State;
-use crate::engine::world::{BodyKinematics, JointMethod, World};
+use crate::engine::world::{BodyKinematics, World};
 use crate::model::assembly::Assembly;
+use crate::spec::choice::JointMethod;
 use crate::{Error, Result};
 
 /// How to run an assembly.

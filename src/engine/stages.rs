@@ -15,11 +15,13 @@ use crate::forces::joint::JointMotion;
 use crate::forces::section::plane_ellipsoid_section;
 use crate::forces::wind::{area_load, grid_load, velocity_pressure_ground};
 use crate::model::assembly::desc::EdgeRule;
-use crate::model::assembly::desc::{WindBlockerDesc, WindMethod, WindPressureDesc};
+use crate::model::assembly::desc::{WindBlockerDesc, WindPressureDesc};
 use crate::model::assembly::{Assembly, ResolvedBeltPoint};
-use crate::model::ground::{GroundFrame, PlaneFrame};
+use crate::model::ground::GroundFrame;
 use crate::model::seat_motion::SeatState;
 use crate::numerics::interp::interpolate_vec3;
+use crate::spec::choice::PlaneOwner;
+use crate::spec::choice::WindMethod;
 use crate::{Error, Result};
 
 /// One named stage of a step.
@@ -118,7 +120,7 @@ pub fn divergence_check(a: &Assembly, s: &State) -> Result<()> {
 /// The plane `p`, fixed in `frame`, in the engine-inertial frame at time `t` [s] with the seat at `seat`.
 fn plane_at(
     p: &ContactPlane,
-    frame: PlaneFrame,
+    frame: PlaneOwner,
     t: f64,
     seat: &SeatState,
     ground: &GroundFrame,

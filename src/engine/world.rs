@@ -10,17 +10,7 @@ use rapier3d_f64::prelude::*;
 
 use crate::model::assembly::desc::JointType;
 use crate::model::assembly::Assembly;
-
-/// How the joints are enforced.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum JointMethod {
-    /// rapier impulse joints (maximal coordinates, iterative constraint solver; small joint gaps).
-    Impulse,
-    /// rapier multibody joints (reduced coordinates: joints held exactly; root = `bodies[0]`,
-    /// dynamic, with a free 6-DoF joint to the world; rapier's default 0.1 N m s/rad angular DOF
-    /// damping is set to zero).
-    Multibody,
-}
+use crate::spec::choice::JointMethod;
 
 /// Pose and velocity of one body, inertial frame.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -3,6 +3,7 @@
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
 use crate::model::pulse::Pulse;
+use crate::spec::choice::PlaneOwner;
 use crate::{Error, Result};
 
 /// A validated occupant: segments, joints forming a tree rooted at `LT`, initial posture.
@@ -243,17 +244,6 @@ pub struct SeatPose {
     pub orientation: Rotation3<f64>,
     /// Velocity of the origin, inertial frame [m/s].
     pub velocity_m_s: Vector3<f64>,
-}
-
-/// Which body a plane is fixed to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum PlaneOwner {
-    /// The seat; plane data in the seat frame.
-    Seat,
-    /// The aircraft, moving at constant velocity; plane data in the inertial frame.
-    Aircraft,
-    /// The ground (still air); plane data in the ground frame (the aircraft frame at t = 0).
-    Ground,
 }
 
 /// A bounded plane: the parallelogram `origin + s edge_a + t edge_b`, `s, t` in [0, 1] (ATB three-point plane).

@@ -9,6 +9,7 @@
 use nalgebra::{UnitQuaternion, Vector3};
 
 use crate::model::seat_motion::SeatState;
+use crate::spec::choice::PlaneOwner;
 
 /// The engine-inertial frame relative to the ground.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -42,27 +43,15 @@ impl GroundFrame {
     }
 }
 
-/// The body a contact or wind plane is fixed in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum PlaneFrame {
-    /// The seat: the plane is given in the seat frame and moves and turns with it.
-    Seat,
-    /// The aircraft: given in the engine-inertial frame at t = 0, at rest in it.
-    Aircraft,
-    /// The ground: given in the engine-inertial frame at t = 0, moving at minus the frame's ground
-    /// velocity.
-    Ground,
-}
-
-impl PlaneFrame {
+impl PlaneOwner {
     /// Engine-inertial position \[m\] at time `t` \[s\] of the frame's point `x` (given as described on
     /// the variant), with the seat at `seat`.
     #[inline]
     pub fn point(self, x: &Vector3<f64>, t: f64, seat: &SeatState, ground: &GroundFrame) -> Vector3<f64> {
         match self {
-            PlaneFrame::Seat => seat.to_inertial(x),
-            PlaneFrame::Aircraft => *x,
-            PlaneFrame::Ground => ground.point(x, t),
+            PlaneOwner::Seat => seat.to_inertial(x),
+            PlaneOwner::Aircraft => *x,
+            PlaneOwner::Ground => ground.point(x, t),
         }
     }
 
@@ -70,9 +59,9 @@ impl PlaneFrame {
     #[inline]
     pub fn velocity_at(self, x: &Vector3<f64>, seat: &SeatState, ground: &GroundFrame) -> Vector3<f64> {
         match self {
-            PlaneFrame::Seat => seat.velocity_at(x),
-            PlaneFrame::Aircraft => Vector3::zeros(),
-            PlaneFrame::Ground => -ground.velocity,
+            PlaneOwner::Seat => seat.velocity_at(x),
+            PlaneOwner::Aircraft => Vector3::zeros(),
+            PlaneOwner::Ground => -ground.velocity,
         }
     }
 
@@ -80,8 +69,8 @@ impl PlaneFrame {
     #[inline]
     pub fn rotation(self, seat: &SeatState) -> UnitQuaternion<f64> {
         match self {
-            PlaneFrame::Seat => seat.rotation,
-            PlaneFrame::Aircraft | PlaneFrame::Ground => UnitQuaternion::identity(),
+            PlaneOwner::Seat => seat.rotation,
+            PlaneOwner::Aircraft | PlaneOwner::Ground => UnitQuaternion::identity(),
         }
     }
 }

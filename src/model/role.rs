@@ -21,7 +21,8 @@
 
 use nalgebra::Vector3;
 
-use crate::model::body::{Plane, PlaneOwner, Seat};
+use crate::model::body::{Plane, Seat};
+use crate::spec::choice::PlaneOwner;
 use crate::spec::choice::PlaneRole;
 use crate::units::INCH;
 

@@ -101,7 +101,7 @@ pub fn apply(
         let g = seat_geometry(seat, src)?;
         let roles = plane_roles(seat);
         let owned: Vec<bool> =
-            seat.planes.iter().map(|p| p.owner == crate::model::body::PlaneOwner::Seat).collect();
+            seat.planes.iter().map(|p| p.owner == crate::spec::choice::PlaneOwner::Seat).collect();
         for (want, have, which, name) in [
             (back_angle_deg, g.back_angle_deg, &[PlaneRole::Back, PlaneRole::HeadPad][..], "back angle"),
             (pan_angle_deg, g.pan_angle_deg, &[PlaneRole::Cushion][..], "pan angle"),

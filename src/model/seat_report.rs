@@ -7,9 +7,10 @@ use std::collections::BTreeSet;
 
 use serde::Serialize;
 
-use crate::model::body::{ContactLaw, PlaneOwner, Seat};
+use crate::model::body::{ContactLaw, Seat};
 use crate::model::role::plane_roles;
 use crate::model::seat_params::seat_geometry;
+use crate::spec::choice::PlaneOwner;
 use crate::units::INCH;
 
 /// One plane.

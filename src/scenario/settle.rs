@@ -13,10 +13,10 @@ use serde::Serialize;
 use crate::engine::run::{run, Settings};
 use crate::model::assembly::desc::{AssemblyDesc, JointType};
 use crate::model::assembly::Assembly;
-use crate::model::ground::PlaneFrame;
 use crate::model::seat_motion::SeatMotion;
 use crate::scenario::build::Scenario;
 use crate::scenario::provenance::sha256_hex;
+use crate::spec::choice::PlaneOwner;
 use crate::{Error, Result};
 
 /// How well the occupant settled.
@@ -391,7 +391,7 @@ fn check(sc: &Scenario, desc: &AssemblyDesc) -> Result<SettleStats> {
         .plane_force_n
         .iter()
         .zip(&desc.seat.planes)
-        .filter(|(_, p)| p.frame == PlaneFrame::Aircraft)
+        .filter(|(_, p)| p.frame == PlaneOwner::Aircraft)
         .flat_map(|(f, _)| f.iter())
         .sum::<Vector3<f64>>()
         / ns;

@@ -36,3 +36,43 @@ impl PlaneRole {
         }
     }
 }
+
+/// The body a plane is fixed in (ATB: the plane's segment).
+///
+/// A seat file gives a plane's points in its owner's frame: the seat frame for [`PlaneOwner::Seat`],
+/// the ground frame (the aircraft frame at t = 0) for the other two. In the engine
+/// ([`crate::model::ground`]) the aircraft and ground planes are given in the engine frame at t = 0.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PlaneOwner {
+    /// The seat: the plane moves and turns with it.
+    Seat,
+    /// The aircraft, flying at constant velocity: at rest in the engine frame.
+    Aircraft,
+    /// The ground (still air; ATB's ground segment): in the engine frame it moves at minus the
+    /// frame's ground velocity.
+    Ground,
+}
+
+/// How a wind allocation's loaded area is found (ATB card F.7.b, the sign of field 1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum WindMethod {
+    /// ATB's grid method with blocking segments (a negative segment number;
+    /// [`crate::forces::wind::grid_load`]).
+    Grid,
+    /// ATB's entire-area method (a positive segment number; no blockers;
+    /// [`crate::forces::wind::area_load`]).
+    EntireArea,
+}
+
+/// How the joints are enforced (`method` in a scenario, `--method` on the command line).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum JointMethod {
+    /// rapier impulse joints: maximal coordinates, iterative constraint solver, small joint gaps
+    /// (fast; the default, chosen by measurement: see `validation/multibody/`).
+    #[default]
+    Impulse,
+    /// rapier multibody joints: reduced coordinates, joints held exactly (~10x slower); root =
+    /// `bodies[0]`, dynamic, with a free 6-DoF joint to the world; rapier's default 0.1 N m s/rad
+    /// angular DOF damping is set to zero.
+    Multibody,
+}

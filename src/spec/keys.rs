@@ -3,8 +3,9 @@
 //! the README's table are all produced (`tests/seat_schema.rs` checks the README table is
 //! [`markdown_table`]'s output).
 
+use crate::spec::choice::JointMethod;
 use crate::spec::scenario::{
-    CardCReading, ContactPoint, JointNeutral, Method, PlaneEdges, PulseChoice, ScenarioSpec,
+    CardCReading, ContactPoint, JointNeutral, PlaneEdges, PulseChoice, ScenarioSpec,
 };
 use crate::units::INCH;
 use crate::{Error, Result};
@@ -217,7 +218,7 @@ pub static KEYS: &[Key] = &[
         doc: "joint method: rapier impulse joints (default) or reduced-coordinate multibody joints (~10x slower)",
         example: "multibody",
         apply: |s, v, _| {
-            s.method = v.pick(&[Method::Impulse, Method::Multibody])?;
+            s.method = v.pick(&[JointMethod::Impulse, JointMethod::Multibody])?;
             Ok(())
         },
     },

@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 use crate::paper::pulse::TowerStats;
+use crate::spec::choice::JointMethod;
 use crate::{Error, Result};
 
 /// Where the seat pulse comes from.
@@ -20,16 +21,6 @@ pub enum PulseChoice {
     Tower(TowerStats),
     /// No pulse: the seat stays at rest (settle and energy checks).
     Stationary,
-}
-
-/// Joint integration method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-pub enum Method {
-    /// rapier impulse joints (fast; the default, chosen by measurement: see `validation/multibody/`).
-    #[default]
-    Impulse,
-    /// rapier multibody (reduced-coordinate) joints: exact joints, ~10x slower.
-    Multibody,
 }
 
 /// What the joint springs take as their neutral (zero-torque) position.
@@ -113,7 +104,7 @@ pub struct ScenarioSpec {
     pub settle_damping_per_s: f64,
     /// Joint method.
     #[serde(default)]
-    pub method: Method,
+    pub method: JointMethod,
     /// Neutral posture of the joint springs.
     #[serde(default)]
     pub joint_neutral: Option<JointNeutral>,
@@ -232,7 +223,7 @@ impl ScenarioSpec {
             settle_max_s: default_settle_max(),
             allow_unsettled: false,
             settle_damping_per_s: default_settle_damping(),
-            method: Method::Impulse,
+            method: JointMethod::Impulse,
             joint_neutral: None,
             belt_slack_m: None,
             belt_pretension_n: None,

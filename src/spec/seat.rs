@@ -7,6 +7,8 @@ use serde::{Deserialize, Serialize};
 use super::common::V3;
 use super::occupant::SegmentSpec;
 use super::pulse::PulseSpec;
+use crate::spec::choice::PlaneOwner;
+use crate::spec::choice::WindMethod;
 
 /// A seat file (`seats/*.ron`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -60,18 +62,6 @@ pub struct PoseSpec {
     pub velocity_m_s: Option<V3>,
 }
 
-/// Which body a plane is fixed to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum PlaneOwnerSpec {
-    /// The seat: points in the seat frame.
-    Seat,
-    /// The aircraft (constant velocity): points in the inertial frame.
-    Aircraft,
-    /// The ground (still air; ATB's ground segment): points in the ground frame, which is the
-    /// aircraft frame at t = 0.
-    Ground,
-}
-
 /// A bounded contact plane given by three points, as ATB card D.2.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -81,7 +71,7 @@ pub struct PlaneSpec {
     /// Deck title.
     pub name: String,
     /// Body the plane is fixed to.
-    pub owner: PlaneOwnerSpec,
+    pub owner: PlaneOwner,
     /// P1, P2, P3 \[in\].
     pub points_in: Option<[V3; 3]>,
     /// P1, P2, P3 \[m\].
@@ -358,15 +348,6 @@ pub enum WindLawSpec {
     },
 }
 
-/// How the wind's loaded area is found (F.7.b field 1 sign).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum WindMethodSpec {
-    /// The grid method with blocking segments (negative segment number).
-    Grid,
-    /// The entire-area method (positive segment number); no blockers.
-    EntireArea,
-}
-
 /// One wind allocation (cards F.7.b and F.7.c).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -376,7 +357,7 @@ pub struct WindAllocationSpec {
     /// Extra ellipsoid id (card D.5); `None`: the segment's own ellipsoid.
     pub ellipsoid: Option<u32>,
     /// Area method.
-    pub method: WindMethodSpec,
+    pub method: WindMethod,
     /// Wind plane (a plane id of `planes`): only the part of the ellipsoid on the side opposite its
     /// normal is loaded. The plane moves with its owner.
     pub plane: u32,

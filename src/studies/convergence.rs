@@ -9,9 +9,9 @@ use nalgebra::Vector3;
 use serde::Serialize;
 
 use crate::engine::run::run;
-use crate::engine::world::JointMethod;
 use crate::scenario::build::build;
 use crate::scenario::settle::settle;
+use crate::spec::choice::JointMethod;
 use crate::spec::scenario::ScenarioSpec;
 use crate::Result;
 

@@ -8,8 +8,10 @@ use crate::forces::belt::BeltLaw;
 use crate::forces::contact::{ForceLaw, Friction};
 use crate::forces::ellipsoid::ContactPlane;
 use crate::forces::joint::ResistanceLaw;
-use crate::model::ground::{GroundFrame, PlaneFrame};
+use crate::model::ground::GroundFrame;
 use crate::model::seat_motion::SeatMotion;
+use crate::spec::choice::PlaneOwner;
+use crate::spec::choice::WindMethod;
 
 /// A contact ellipsoid fixed in a body.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -94,8 +96,8 @@ pub struct SeatPlane {
     /// The plane in the seat frame \[m\]; its normal points to the occupant's side.
     pub plane: ContactPlane,
     /// The body the plane is fixed in (the seat, the aircraft: floor, rudder pedals, or the
-    /// ground); `plane` is given in that frame as [`PlaneFrame`] describes.
-    pub frame: PlaneFrame,
+    /// ground); `plane` is given in that frame as [`PlaneOwner`] describes.
+    pub frame: PlaneOwner,
 }
 
 /// A named belt anchor fixed in the seat.
@@ -235,15 +237,6 @@ pub enum WindPressureDesc {
     },
 }
 
-/// How a wind allocation finds its loaded area.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum WindMethod {
-    /// ATB's grid method with blockers ([`crate::forces::wind::grid_load`]).
-    Grid,
-    /// ATB's entire-area method ([`crate::forces::wind::area_load`]).
-    EntireArea,
-}
-
 /// An ellipsoid that shades a wind allocation.
 #[derive(Debug, Clone, PartialEq)]
 pub enum WindBlockerDesc {
@@ -262,10 +255,10 @@ pub struct WindDesc {
     pub ellipsoid: usize,
     /// Area method.
     pub method: WindMethod,
-    /// Wind plane, given in `plane_frame` (see [`PlaneFrame`]); the side opposite its normal is exposed.
+    /// Wind plane, given in `plane_frame` (see [`PlaneOwner`]); the side opposite its normal is exposed.
     pub plane: ContactPlane,
     /// Frame the wind plane is fixed in.
-    pub plane_frame: PlaneFrame,
+    pub plane_frame: PlaneOwner,
     /// Index into [`AssemblyDesc::wind_pressures`](super::desc::AssemblyDesc::wind_pressures).
     pub pressure: usize,
     /// Drag coefficient against time, `(t [s], Cd [-])`, linear, held at the ends; `None`: 1.

@@ -7,8 +7,9 @@ use nalgebra::Vector3;
 
 use crate::forces::joint::ElasticLaw;
 use crate::model::assembly::desc::{AssemblyDesc, BeltPointDesc, BodyDesc, JointDesc, JointType};
-use crate::model::assembly::desc::{WindBlockerDesc, WindMethod, WindPressureDesc};
+use crate::model::assembly::desc::{WindBlockerDesc, WindPressureDesc};
 use crate::model::assembly::{Assembly, ResolvedBeltPoint, ResolvedJoint, ResolvedWind, JOINT_GAP_TOL};
+use crate::spec::choice::WindMethod;
 use crate::{Error, Result};
 
 fn index_of<'a>(names: impl Iterator<Item = &'a str>) -> HashMap<&'a str, usize> {

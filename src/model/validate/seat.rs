@@ -3,8 +3,8 @@
 
 use super::ctx::{vec3, Ctx};
 use super::ATB_SEGMENTS;
-use crate::model::body::{Plane, PlaneOwner};
-use crate::spec::seat::{PlaneOwnerSpec, PlaneSpec};
+use crate::model::body::Plane;
+use crate::spec::seat::PlaneSpec;
 use crate::units::INCH;
 use crate::Result;
 
@@ -29,11 +29,7 @@ pub(super) fn plane(ctx: &Ctx, i: usize, p: &PlaneSpec) -> Result<Plane> {
     if n.norm() <= 1e-12 * (a.norm() * b.norm()).max(f64::MIN_POSITIVE) {
         return Err(ctx.err(pts.field, "the three points are collinear: no plane"));
     }
-    let owner = match p.owner {
-        PlaneOwnerSpec::Seat => PlaneOwner::Seat,
-        PlaneOwnerSpec::Aircraft => PlaneOwner::Aircraft,
-        PlaneOwnerSpec::Ground => PlaneOwner::Ground,
-    };
+    let owner = p.owner;
     Ok(Plane {
         id: p.id,
         name: p.name.clone(),

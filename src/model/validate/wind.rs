@@ -8,7 +8,8 @@ use nalgebra::Vector3;
 use super::ctx::Ctx;
 use super::seat::seat_segment;
 use crate::model::body::{Wind, WindAllocation, WindLaw, WindPressure};
-use crate::spec::seat::{WindLawSpec, WindMethodSpec, WindSpec};
+use crate::spec::choice::WindMethod;
+use crate::spec::seat::{WindLawSpec, WindSpec};
 use crate::units::{INCH, LBF};
 use crate::Result;
 
@@ -110,7 +111,7 @@ pub(super) fn wind(
                 "the seat's motion is prescribed: wind on it has no effect (remove this allocation)",
             ));
         }
-        let grid = a.method == WindMethodSpec::Grid;
+        let grid = a.method == WindMethod::Grid;
         if !grid && !a.blockers.is_empty() {
             return Err(ctx.err(
                 format!("{path}blockers"),

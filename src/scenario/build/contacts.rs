@@ -7,8 +7,8 @@ use super::laws::{friction, law};
 use super::occupant::EllipsoidIndex;
 use crate::forces::ellipsoid::ContactPlane;
 use crate::model::assembly::desc::{EdgeRule, EllipsoidContactDesc, PlaneContactDesc, SeatPlane};
-use crate::model::body::{PlaneOwner, Seat};
-use crate::model::ground::PlaneFrame;
+use crate::model::body::Seat;
+use crate::spec::choice::PlaneOwner;
 use crate::spec::choice::PlaneRole;
 use crate::spec::scenario::{ContactPoint, PlaneEdges, ScenarioSpec};
 use crate::{Error, Result};
@@ -24,13 +24,9 @@ pub(super) fn seat_planes(seat: &Seat, src: &str) -> Result<(Vec<SeatPlane>, Vec
     let roles = crate::model::role::plane_roles(seat);
     let mut pan = Vec::new();
     for (k, p) in seat.planes.iter().enumerate() {
-        let frame = match p.owner {
-            PlaneOwner::Seat => PlaneFrame::Seat,
-            PlaneOwner::Aircraft => PlaneFrame::Aircraft,
-            PlaneOwner::Ground => PlaneFrame::Ground,
-        };
+        let frame = p.owner;
         // aircraft and ground planes are given in the aircraft frame, which is the ground frame at t = 0
-        let (p1, p2, p3) = if frame == PlaneFrame::Seat {
+        let (p1, p2, p3) = if frame == PlaneOwner::Seat {
             (p.origin_m, p.origin_m + p.edge_a_m, p.origin_m + p.edge_b_m)
         } else {
             (to_seat(&p.origin_m), to_seat(&(p.origin_m + p.edge_a_m)), to_seat(&(p.origin_m + p.edge_b_m)))

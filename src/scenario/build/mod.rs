@@ -32,13 +32,12 @@ mod windblast;
 use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 
 use crate::engine::run::Settings;
-use crate::engine::world::JointMethod;
 use crate::model::assembly::desc::{AssemblyDesc, EdgeRule, SeatDesc};
 use crate::model::assembly::Assembly;
 use crate::model::body::{EjectionConfig, Occupant, Seat};
 use crate::model::ground::GroundFrame;
 use crate::model::load::{builtin_occupant, builtin_seat, load_occupant, load_seat};
-use crate::spec::scenario::{Method, PlaneEdges, ScenarioSpec};
+use crate::spec::scenario::{PlaneEdges, ScenarioSpec};
 use crate::units::G;
 use crate::Result;
 use contacts::{contacts, seat_planes};
@@ -193,10 +192,7 @@ fn build_checked(spec: &ScenarioSpec, src: &str, occ: Occupant, mut seat: Seat) 
 fn settings(spec: &ScenarioSpec) -> Settings {
     Settings {
         dt: spec.dt_s,
-        method: match spec.method {
-            Method::Impulse => JointMethod::Impulse,
-            Method::Multibody => JointMethod::Multibody,
-        },
+        method: spec.method,
         settle_s: spec.settle_s,
         settle_damping: spec.settle_damping_per_s,
         duration_s: spec.duration_s,

@@ -5,8 +5,9 @@ use std::collections::BTreeMap;
 
 use super::quat;
 use crate::model::assembly::desc::{ContactEllipsoid, SeatPlane};
-use crate::model::assembly::desc::{WindBlockerDesc, WindDesc, WindMethod, WindPressureDesc};
+use crate::model::assembly::desc::{WindBlockerDesc, WindDesc, WindPressureDesc};
 use crate::model::body::{Seat, Wind, WindLaw};
+use crate::spec::choice::WindMethod;
 use crate::Result;
 
 /// The seat file's windblast (ATB cards E.6, F.7) as engine wind laws and allocations. `planes` are
