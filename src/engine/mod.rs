@@ -20,7 +20,7 @@
 //! egress from the seat pose and velocity at t and the bodies' state at t, applied to the bodies as
 //! rapier user forces, constant over the step (one substep, `num_solver_iterations = 1`).
 //!
-//! ## Joints ([`world::JointMethod`])
+//! ## Joints ([`crate::spec::choice::JointMethod`])
 //! *Impulse*: rapier impulse joints (spherical / revolute). *Multibody*: rapier reduced-coordinate
 //! joints, root = `bodies[0]` (dynamic, free), default DOF damping zeroed, link velocities from
 //! the Jacobians. In both, joint resistance torques come from the true relative rotation of the
