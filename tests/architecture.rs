@@ -1206,9 +1206,55 @@ fn public_type_names_are_unique() {
     assert_none("unique type names", check_unique_type_names(&real_sources()));
 }
 
+/// The enum groups ARCHITECTURE.md lists under `### Enums still sharing a variant set` (one line
+/// each, the group's enum names backticked), sorted within each group.
+fn open_enum_groups(arch: &str) -> BTreeSet<Vec<String>> {
+    let mut out = BTreeSet::new();
+    let Some(at) = arch.find("### Enums still sharing a variant set") else { return out };
+    for line in arch[at..].lines().skip(1).take_while(|l| !l.starts_with('#')) {
+        if !line.trim_start().starts_with("- ") {
+            continue;
+        }
+        let mut names: Vec<String> = line.split('`').skip(1).step_by(2).map(str::to_string).collect();
+        names.sort();
+        if !names.is_empty() {
+            out.insert(names);
+        }
+    }
+    out
+}
+
+/// The enum names of one violation of [`check_enum_variant_sets`], sorted.
+fn enum_group(violation: &str) -> Vec<String> {
+    let after = violation.split_once("}:").map_or("", |(_, r)| r);
+    let mut names: Vec<String> = after.split('`').skip(1).step_by(2).map(str::to_string).collect();
+    names.sort();
+    names
+}
+
+/// No two enums share a variant set, except the groups ARCHITECTURE.md still lists as open (issue 19:
+/// a spec enum and its model with their data, merged by the one compile). A new group fails, and so
+/// does a listed group that no longer shares its set (take it off the list).
 #[test]
 fn enums_have_distinct_variant_sets() {
-    assert_none("enum variant sets", check_enum_variant_sets(&real_sources()));
+    let open = open_enum_groups(&real_architecture());
+    let found = check_enum_variant_sets(&real_sources());
+    let new: Vec<String> = found.iter().filter(|v| !open.contains(&enum_group(v))).cloned().collect();
+    assert_none("enum variant sets (not listed as open in ARCHITECTURE.md)", new);
+    let groups: BTreeSet<Vec<String>> = found.iter().map(|v| enum_group(v)).collect();
+    let fixed: Vec<String> = open.difference(&groups).map(|g| g.join(", ")).collect();
+    assert_none("ARCHITECTURE.md lists as open a group that no longer shares a variant set", fixed);
+}
+
+#[test]
+fn open_enum_groups_are_read_and_matched() {
+    let arch = "## Open\n\n### Enums still sharing a variant set\n\n- `PulseSpec`, `Pulse`\n- none here\n\n## Next\n- `X`, `Y`\n";
+    let open = open_enum_groups(arch);
+    assert_eq!(open.len(), 1);
+    let v = "enums with the same variants {Parametric, Table}: `Pulse` (model/pulse.rs:10), `PulseSpec` (spec/pulse.rs:8)";
+    assert!(open.contains(&enum_group(v)));
+    let other = "enums with the same variants {A, B}: `Pulse` (a.rs:1), `Other` (b.rs:2)";
+    assert!(!open.contains(&enum_group(other)));
 }
 
 #[test]

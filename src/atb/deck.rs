@@ -22,7 +22,7 @@ enum Token {
 
 /// One deck line.
 #[derive(Debug, Clone)]
-struct Record {
+struct DeckLine {
     line: usize,
     tokens: Vec<Token>,
     tag: Option<String>,
@@ -33,7 +33,7 @@ struct Record {
 pub struct Deck {
     /// File name for errors.
     pub file: String,
-    records: Vec<Record>,
+    records: Vec<DeckLine>,
 }
 
 /// Split one line into values and the trailing card tag.
@@ -91,7 +91,9 @@ impl Deck {
         let records = text
             .lines()
             .enumerate()
-            .map(|(i, l)| split_line(file, i + 1, l).map(|(tokens, tag)| Record { line: i + 1, tokens, tag }))
+            .map(|(i, l)| {
+                split_line(file, i + 1, l).map(|(tokens, tag)| DeckLine { line: i + 1, tokens, tag })
+            })
             .collect::<Result<Vec<_>>>()?;
         Ok(Deck { file: file.to_string(), records })
     }

@@ -17,7 +17,7 @@ use crate::atb::body::{Body, JointCards, SegmentCards};
 use crate::{Error, Result};
 
 /// One fixed-column line.
-struct Line<'a> {
+struct FixedLine<'a> {
     file: &'a str,
     /// 1-based line number.
     number: usize,
@@ -25,7 +25,7 @@ struct Line<'a> {
     card: &'static str,
 }
 
-impl Line<'_> {
+impl FixedLine<'_> {
     fn err(&self, from: usize, to: usize, what: &str, msg: impl std::fmt::Display) -> Error {
         Error::input_at(
             self.file,
@@ -85,7 +85,7 @@ struct Lines<'a> {
 
 impl<'a> Lines<'a> {
     /// The next line as card `card`; `tagged`: it must carry the card's tag.
-    fn take(&mut self, card: &'static str, tagged: bool) -> Result<Line<'a>> {
+    fn take(&mut self, card: &'static str, tagged: bool) -> Result<FixedLine<'a>> {
         let Some(text) = self.lines.get(self.next) else {
             return Err(Error::input_at(
                 self.file,
@@ -94,7 +94,7 @@ impl<'a> Lines<'a> {
             ));
         };
         self.next += 1;
-        let line = Line { file: self.file, number: self.next, text, card };
+        let line = FixedLine { file: self.file, number: self.next, text, card };
         let tag = text.to_ascii_uppercase().find("CARD").map(|i| text[i + 4..].trim().to_ascii_uppercase());
         match (&tag, tagged) {
             (Some(t), true) if t == card => Ok(line),

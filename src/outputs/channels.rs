@@ -74,12 +74,12 @@ pub struct Channel {
 }
 
 /// Columns under construction.
-struct Table {
+struct ColumnSet {
     dt_s: f64,
     cols: Vec<Channel>,
 }
 
-impl Table {
+impl ColumnSet {
     fn push(&mut self, name: &str, unit: &str, cfc: Option<Cfc>, quantity: &str, values: Vec<f64>) {
         let column = match cfc {
             Some(c) => format!("{name}_cfc{}[{unit}]", c.class()),
@@ -167,7 +167,7 @@ const HEAD_SERIES: [Series<[Vector3<f64>]>; 4] = [
 pub fn channels(s: &Simulation) -> Result<Vec<Channel>> {
     let r = &s.record;
     let a = &s.scenario.assembly;
-    let mut t = Table { dt_s: s.summary.sample_interval_s, cols: Vec::new() };
+    let mut t = ColumnSet { dt_s: s.summary.sample_interval_s, cols: Vec::new() };
     t.push("time", "s", None, "time from the pulse start", r.time_s.clone());
     let cg = "whole-body C.G., seat frame (ATB: x forward, y right, z down)";
     for (k, axis) in ["x", "y", "z"].iter().enumerate() {

@@ -35,16 +35,9 @@ use harness::harness;
 use occupant::{index_names, joint, posture, tree_order};
 use pulse::pulse;
 use seat::{plane, seat_segment};
-use segment::{ellipsoid, segment};
+use segment::{ellipsoid, segment, ROOT};
 use torque_functions::torque_function;
 use wind::wind;
-
-/// The 15 segment names of the standard ATB human; seat files may refer to these and to the seat itself.
-pub const ATB_SEGMENTS: [&str; 15] =
-    ["LT", "CT", "UT", "N", "H", "RUL", "RLL", "RF", "LUL", "LLL", "LF", "RUA", "RLA", "LUA", "LLA"];
-
-/// Name of the root segment.
-pub const ROOT: &str = "LT";
 
 /// Validates an occupant spec read from `file`.
 pub fn occupant(file: &str, spec: &OccupantSpec) -> Result<Occupant> {

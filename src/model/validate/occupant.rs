@@ -7,8 +7,8 @@ use std::collections::{HashMap, HashSet, VecDeque};
 use nalgebra::{Rotation3, Vector3};
 
 use super::ctx::{vec3, Ctx};
-use super::ROOT;
 use crate::model::body::{Joint, JointKind, JointResistance, JointSpring, Posture, Segment};
+use crate::model::validate::segment::ROOT;
 use crate::spec::occupant::{
     JointKindSpec, JointResistanceSpec, JointSpec, JointSpringSpec, PostureFrameSpec, PostureSpec,
 };

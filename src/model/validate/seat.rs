@@ -2,8 +2,8 @@
 //! planes (ATB card D.2).
 
 use super::ctx::{vec3, Ctx};
-use super::ATB_SEGMENTS;
 use crate::model::body::Plane;
+use crate::model::validate::segment::ATB_SEGMENTS;
 use crate::spec::seat::PlaneSpec;
 use crate::units::INCH;
 use crate::Result;

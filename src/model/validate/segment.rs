@@ -9,6 +9,13 @@ use crate::spec::occupant::{EllipsoidSpec, SegmentSpec};
 use crate::units::{INCH, LBF_IN, LB_MASS};
 use crate::Result;
 
+/// The 15 segment names of the standard ATB human; seat files may refer to these and to the seat itself.
+pub const ATB_SEGMENTS: [&str; 15] =
+    ["LT", "CT", "UT", "N", "H", "RUL", "RLL", "RF", "LUL", "LLL", "LF", "RUA", "RLA", "LUA", "LLA"];
+
+/// Name of the root segment.
+pub const ROOT: &str = "LT";
+
 /// lbf s^2 in -> kg m^2 (the same number as lbf in -> N m).
 const LB_IN_S2: f64 = LBF_IN;
 

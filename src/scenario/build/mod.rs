@@ -29,7 +29,7 @@ mod motion;
 mod occupant;
 mod windblast;
 
-use nalgebra::{Rotation3, UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 
 use crate::engine::run::Settings;
 use crate::model::assembly::desc::{AssemblyDesc, EdgeRule, SeatDesc};
@@ -43,7 +43,7 @@ use crate::Result;
 use contacts::{contacts, seat_planes};
 use harness::harness;
 use motion::seat_motion;
-use occupant::{align_pin_axes, bodies, joints, pitched};
+use occupant::{align_pin_axes, bodies, joints, pitched, quat};
 use windblast::windblast;
 
 /// A built scenario, ready to run.
@@ -95,10 +95,6 @@ pub(crate) fn load_st(name: &str) -> Result<Seat> {
         Err(_) if std::path::Path::new(name).exists() => load_seat(std::path::Path::new(name)),
         Err(e) => Err(e),
     }
-}
-
-fn quat(r: &Rotation3<f64>) -> UnitQuaternion<f64> {
-    UnitQuaternion::from_rotation_matrix(r)
 }
 
 /// Build the scenario; `src` names it in errors.

@@ -6,13 +6,17 @@ use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 use std::collections::BTreeMap;
 
 use super::laws::spring;
-use super::quat;
 use crate::forces::joint::{AngularSpring, ElasticLaw, JointDamping, ResistanceLaw};
 use crate::model::assembly::desc::{BodyDesc, ContactEllipsoid, JointDesc, JointType};
 use crate::model::body::JointKind as BodyJointKind;
 use crate::model::body::{Occupant, Posture, Seat};
 use crate::spec::scenario::{JointNeutral, ScenarioSpec};
 use crate::{Error, Result};
+
+/// A rotation matrix as the engine's unit quaternion.
+pub(super) fn quat(r: &Rotation3<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_rotation_matrix(r)
+}
 
 /// Apply the extra pitches to a posture: each named segment and its distal segments turn about the
 /// seat's y axis.

@@ -3,7 +3,7 @@
 
 use std::collections::BTreeMap;
 
-use super::quat;
+use super::occupant::quat;
 use crate::model::assembly::desc::{ContactEllipsoid, SeatPlane};
 use crate::model::assembly::desc::{WindBlockerDesc, WindDesc, WindPressureDesc};
 use crate::model::body::{Seat, Wind, WindLaw};
