@@ -97,7 +97,7 @@ fn refuse_duplicate_names(files: &[PathBuf], series: &[FitSeries]) -> Result<()>
 }
 
 /// Read one test file into a fit series, reducing a raw pair when needed.
-pub fn load_series(path: &Path, flags: &ReduceFlags) -> Result<FitSeries> {
+fn load_series(path: &Path, flags: &ReduceFlags) -> Result<FitSeries> {
     let rec = read_csv(path)?;
     let src = path.display().to_string();
     if let Some(d) = &rec.cg_disp_m {

@@ -35,7 +35,7 @@ pub struct LumpedArgs {
 
 /// Summary of a lumped run.
 #[derive(Debug, serde::Serialize)]
-pub struct LumpedSummary {
+struct LumpedSummary {
     /// Parameter file.
     pub params: String,
     /// Pulse name.

@@ -54,7 +54,7 @@ impl SweepArgs {
 /// The header of `summary.csv`: the provenance of the sweep (version, input files with SHA-256,
 /// every `--set` value, each varied key's values, the plan, the pulse source, the run count) as
 /// `# ` lines, then the column names.
-pub fn sweep_header(prov: &Provenance, vary: &[String], design: &Design) -> String {
+fn sweep_header(prov: &Provenance, vary: &[String], design: &Design) -> String {
     let mut h = format!("# egress sweep summary\n# egress_version: {}\n", prov.egress_version);
     for f in &prov.inputs {
         h.push_str(&format!("# input: {} {} sha256={}\n", f.role, f.path, f.sha256));

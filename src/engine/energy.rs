@@ -29,7 +29,7 @@ fn poly_energy(c: &[f64; 3], u: f64) -> f64 {
 
 /// Energy \[J\] stored in an angular spring at `angle` \[rad\] (loading branch of the stop).
 #[inline]
-pub fn spring_energy(s: &AngularSpring, angle: f64) -> f64 {
+fn spring_energy(s: &AngularSpring, angle: f64) -> f64 {
     let u = angle.abs();
     let e = u - s.stop_angle;
     poly_energy(&s.spring, u) + if e > 0.0 { poly_energy(&s.stop, e) } else { 0.0 }

@@ -71,9 +71,9 @@ pub const STAGES: [Stage; 11] = [
 ];
 
 /// Largest C.G. speed relative to the seat before a run counts as diverged [m/s].
-pub const MAX_SPEED: f64 = 100.0;
+const MAX_SPEED: f64 = 100.0;
 /// Largest angular speed before a run counts as diverged [rad/s].
-pub const MAX_ANGULAR_SPEED: f64 = 1000.0;
+const MAX_ANGULAR_SPEED: f64 = 1000.0;
 
 /// [`Stage::BodyState`]: body kinematics from rapier, their world-frame inverse inertias, and the
 /// per-step accumulators cleared.

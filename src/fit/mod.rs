@@ -112,7 +112,7 @@ fn fit_linear_params(prob: &mut LumpedProblem, o: &FitOptions) -> Result<lm::LmR
 
 /// Fewest samples per free parameter a fit accepts: with fewer, the parameters end on their bounds
 /// carrying no information (a 3-sample file fitted "perfectly").
-pub const MIN_SAMPLES_PER_PARAM: usize = 5;
+const MIN_SAMPLES_PER_PARAM: usize = 5;
 
 /// Refuse a fit the data cannot determine before running it: no motion at all, or too few samples.
 fn refuse_degenerate(tests: &[FitSeries], kind: ModelKind) -> Result<()> {

@@ -47,7 +47,7 @@ use crate::units::INCH;
 use crate::{Error, Result};
 
 /// ATB's full-friction sliding speed, 2 in/s [m/s].
-pub const ATB_FULL_FRICTION_SPEED: f64 = 2.0 * INCH;
+const ATB_FULL_FRICTION_SPEED: f64 = 2.0 * INCH;
 
 /// A contact (or belt) force law; see the module documentation.
 #[derive(Debug, Clone, PartialEq)]

@@ -27,7 +27,7 @@ use nalgebra::{Matrix2, Vector2, Vector3};
 use crate::forces::ellipsoid::{tangent_basis, ContactPlane, Penetration, PosedEllipsoid};
 
 /// Smallest clipped area, as a fraction of the unit disk's, that counts as contact.
-pub const MIN_DISK_AREA: f64 = 1e-9;
+const MIN_DISK_AREA: f64 = 1e-9;
 
 /// Area and first moment `(integral of z dA)` of the unit disk intersected with the polygon
 /// `poly` (vertices in order, either orientation; convex or not, simple). Area >= 0.

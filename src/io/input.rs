@@ -9,7 +9,7 @@ use crate::{Error, Result};
 
 /// Largest input file egress reads \[bytes\] (1 GiB): the largest real input, a 10 kHz test record of a
 /// few seconds, is a few MB; a larger file is refused before it is read.
-pub const MAX_INPUT_BYTES: u64 = 1 << 30;
+const MAX_INPUT_BYTES: u64 = 1 << 30;
 
 /// The text of the file at `path`, or an input error naming `path` and what is wrong with it.
 pub fn read_text(path: &Path) -> Result<String> {

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 /// Infix of every temporary name: `.<target name>.egress-<pid>-<n>.<kind>`.
-pub const TEMP_INFIX: &str = ".egress-";
+const TEMP_INFIX: &str = ".egress-";
 
 static COUNTER: AtomicU64 = AtomicU64::new(0);
 

@@ -195,7 +195,7 @@ pub fn read_csv(path: &Path) -> Result<TestRecord> {
 }
 
 /// Read a pulse CSV file (`time` and `seat_accel` required).
-pub fn read_pulse_csv(path: &Path) -> Result<TestRecord> {
+fn read_pulse_csv(path: &Path) -> Result<TestRecord> {
     read(path, false)
 }
 

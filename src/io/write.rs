@@ -16,7 +16,7 @@ use crate::io::temp_name::{parse_temp_name, temp_name, user_path};
 use crate::{Error, Result};
 
 /// Marker file in every output folder egress writes; only such folders (or empty ones) are replaced.
-pub const RUN_MARKER: &str = ".egress-run";
+const RUN_MARKER: &str = ".egress-run";
 
 /// Remove the temporary entries in `dir` left by egress processes that are no longer alive (a run
 /// killed with SIGKILL). Only on Linux, where `/proc` tells whether a process is alive; best effort.

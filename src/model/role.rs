@@ -50,7 +50,7 @@ pub fn in_seat_frame(seat: &Seat, p: &Plane) -> (Vector3<f64>, [Vector3<f64>; 4]
 }
 
 /// The role the rules derive for plane `p` of `seat`.
-pub fn derived_role(seat: &Seat, p: &Plane) -> PlaneRole {
+fn derived_role(seat: &Seat, p: &Plane) -> PlaneRole {
     let (n, corners) = in_seat_frame(seat, p);
     let on_seat = p.owner == PlaneOwner::Seat;
     let lowest = corners.iter().map(|c| c.z).fold(f64::NEG_INFINITY, f64::max);

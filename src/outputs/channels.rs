@@ -15,17 +15,17 @@ use crate::units::G;
 use crate::{Error, Result};
 
 /// Class of the head acceleration channels.
-pub const HEAD_ACCEL_CFC: Cfc = Cfc::Cfc1000;
+const HEAD_ACCEL_CFC: Cfc = Cfc::Cfc1000;
 /// Class of the upper-neck force and moment channels.
-pub const NECK_CFC: Cfc = Cfc::Cfc600;
+const NECK_CFC: Cfc = Cfc::Cfc600;
 /// Class of the lumbar force and moment channels.
-pub const LUMBAR_CFC: Cfc = Cfc::Cfc600;
+const LUMBAR_CFC: Cfc = Cfc::Cfc600;
 /// Class of the seat-pan/back contact and belt force channels.
-pub const SEAT_FORCE_CFC: Cfc = Cfc::Cfc60;
+const SEAT_FORCE_CFC: Cfc = Cfc::Cfc60;
 /// Class of the whole-body C.G. displacement channels.
-pub const CG_CFC: Cfc = Cfc::Cfc180;
+const CG_CFC: Cfc = Cfc::Cfc180;
 /// Class of the seat (sled) acceleration channel.
-pub const SEAT_ACCEL_CFC: Cfc = Cfc::Cfc60;
+const SEAT_ACCEL_CFC: Cfc = Cfc::Cfc60;
 
 /// Every class used, with the channel that needs it, fastest first.
 const CLASSES: [(Cfc, &str); 5] = [

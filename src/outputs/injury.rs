@@ -141,7 +141,7 @@ pub struct Peak {
 }
 
 /// Largest value of `v` (at least 0) and its time in `time_s`.
-pub fn peak_at(time_s: &[f64], v: &[f64]) -> Peak {
+fn peak_at(time_s: &[f64], v: &[f64]) -> Peak {
     let mut p = Peak { value: 0.0, time_s: time_s.first().copied().unwrap_or(0.0) };
     for (&t, &x) in time_s.iter().zip(v) {
         if x > p.value {

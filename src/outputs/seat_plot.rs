@@ -76,7 +76,7 @@ pub fn picture(sc: &Scenario) -> SeatPicture {
 }
 
 /// The outline of an ellipsoid seen along the axis not in `(i, j)`: 73 points.
-pub fn outline(c: &Vector3<f64>, m: &Matrix3<f64>, i: usize, j: usize) -> Vec<(f64, f64)> {
+fn outline(c: &Vector3<f64>, m: &Matrix3<f64>, i: usize, j: usize) -> Vec<(f64, f64)> {
     let block = Matrix2::new(m[(i, i)], m[(i, j)], m[(j, i)], m[(j, j)]);
     let l = block.cholesky().map(|ch| ch.l()).unwrap_or_else(Matrix2::zeros);
     (0..=72)

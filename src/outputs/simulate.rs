@@ -20,7 +20,7 @@ use crate::Result;
 
 /// C.G. displacement along the unit `rail` axis from the first sample \[m\] (the CSV contract's
 /// `cg_disp`: negative toward the pan when `rail` points up).
-pub fn rail_displacement(r: &Record, rail: &Vector3<f64>) -> Vec<f64> {
+fn rail_displacement(r: &Record, rail: &Vector3<f64>) -> Vec<f64> {
     r.cg_m.iter().map(|c| (c - r.cg_m[0]).dot(rail)).collect()
 }
 

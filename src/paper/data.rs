@@ -7,7 +7,7 @@ use crate::units::INCH;
 use crate::{Error, Result};
 
 /// Table 1 as shipped (`validation/paper/table1.csv`).
-pub const TABLE1_CSV: &str = include_str!("../../validation/paper/table1.csv");
+const TABLE1_CSV: &str = include_str!("../../validation/paper/table1.csv");
 
 /// One Table 1 row, SI.
 #[derive(Debug, Clone, serde::Serialize)]
@@ -62,7 +62,7 @@ pub fn table1() -> Result<Vec<Table1Row>> {
 }
 
 /// Table 2 parameter files: (case id, is human simulation, linear RON, bilinear RON).
-pub const TABLE2: [(&str, bool, &str, &str); 6] = [
+const TABLE2: [(&str, bool, &str, &str); 6] = [
     (
         "tower-145lb",
         false,

@@ -22,9 +22,9 @@ use crate::{Error, Result};
 /// Catapult onset rate [g/s] (ESTIMATE, see module docs).
 pub const ONSET_G_PER_S: f64 = 250.0;
 /// Duration of the catapult-to-rocket decay \[s\] (ESTIMATE).
-pub const DECAY_S: f64 = 0.020;
+const DECAY_S: f64 = 0.020;
 /// Shortest tail-off / free-flight transition \[s\] (ESTIMATE).
-pub const TAIL_S: f64 = 0.010;
+const TAIL_S: f64 = 0.010;
 
 /// Table 1 statistics of one tower test.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

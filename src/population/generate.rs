@@ -33,7 +33,7 @@ const ACES2_FILE: &str = "seats/aces2.ron";
 
 /// Initial penetration of the LT ellipsoid into the seat-pan plane \[in\] (the template's; DERIVED
 /// there from the ATB 95th male of the ACES II deck).
-pub const PAN_PENETRATION_IN: f64 = 0.30;
+const PAN_PENETRATION_IN: f64 = 0.30;
 
 /// Female principal-axis angles (yaw, pitch, roll \[deg\]) by right-side segment: GEBOD's female card
 /// B.2.b, the same in all eight female bodies of `occupants/population/gebod_segments.csv`; segments
@@ -95,7 +95,7 @@ fn plane_normal(seat: &SeatSpec, id: u32) -> Result<(Vector3<f64>, Vector3<f64>)
 
 /// Root (LT C.G.) position in the seat frame \[in\]: the LT ellipsoid touching the back plane and
 /// [`PAN_PENETRATION_IN`] into the pan plane of the ACES II seat, LT turned by `lt_ypr`.
-pub fn root_position(semi: V3, centre: V3, lt_ypr: V3) -> Result<V3> {
+fn root_position(semi: V3, centre: V3, lt_ypr: V3) -> Result<V3> {
     let seat: SeatSpec = parse_ron(ACES2_FILE, ACES2)?;
     let (pan_p, pan_n) = plane_normal(&seat, 1)?;
     let (back_p, back_n) = plane_normal(&seat, 2)?;

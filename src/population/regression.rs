@@ -38,7 +38,7 @@ pub const GEBOD_50M_STATURE_IN: f64 = 69.1;
 /// Number of fields of a segment row and of a joint row.
 pub const SEGMENT_FIELDS: usize = 10;
 /// See [`SEGMENT_FIELDS`].
-pub const JOINT_FIELDS: usize = 6;
+const JOINT_FIELDS: usize = 6;
 
 /// One GEBOD output body.
 #[derive(Debug, Clone, PartialEq)]

@@ -356,7 +356,7 @@ pub fn record_csv(rec: &TestRecord) -> String {
 }
 
 /// CSV text of a raw-pair record in the contract: `time[s],seat_accel[g],occupant_accel[g]`.
-pub fn raw_pair_csv(rec: &TestRecord) -> String {
+fn raw_pair_csv(rec: &TestRecord) -> String {
     let mut s = String::from("time[s],seat_accel[g],occupant_accel[g]\n");
     let occ = rec.occupant_accel_mps2.as_deref().unwrap_or(&[]);
     for i in 0..rec.time_s.len() {

@@ -42,7 +42,7 @@ pub struct Provenance {
 }
 
 /// The hash of file `path` as an input of `role`.
-pub fn input_file(role: &str, path: &Path) -> Result<InputFile> {
+fn input_file(role: &str, path: &Path) -> Result<InputFile> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
     // a file egress wrote into a run's staging folder (an ATB deck's imported occupant) is named
     // by where it ends up, not by the temporary folder

@@ -187,7 +187,7 @@ impl Relaxation {
 /// joints), the joint frames of the initial posture (kept as the joint springs' neutral), and each
 /// belt's settled span reference lengths.
 #[derive(Debug, Clone, PartialEq)]
-pub struct SettledPose {
+struct SettledPose {
     /// Per body: C.G. position (engine-inertial frame \[m\]) and orientation.
     bodies: Vec<(Vector3<f64>, UnitQuaternion<f64>)>,
     /// Per joint: the child's joint frame.

@@ -27,7 +27,7 @@ use crate::{Error, Result};
 use std::f64::consts::{FRAC_PI_2, PI, SQRT_2};
 
 /// J211 factor between the channel frequency class and the design frequency of the 2-pole stage.
-pub const J211_FREQUENCY_FACTOR: f64 = 2.0775;
+const J211_FREQUENCY_FACTOR: f64 = 2.0775;
 
 /// Length of the odd-reflection padding added at each end before filtering \[s\].
 pub const PAD_S: f64 = 0.010;

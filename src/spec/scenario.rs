@@ -203,7 +203,7 @@ fn yes() -> bool {
 }
 
 /// Largest factor `cushion_scale`, `belt_stiffness_scale` and `pulse_scale` accept [-].
-pub const MAX_SCALE: f64 = 1000.0;
+const MAX_SCALE: f64 = 1000.0;
 
 /// The default occupant (a built-in name): GEBOD 50th percentile male.
 pub const DEFAULT_OCCUPANT: &str = "gebod-50m";

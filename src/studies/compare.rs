@@ -28,7 +28,7 @@ use crate::units::{INCH, LBF_PER_IN};
 use crate::{Error, Result};
 
 /// Time after the thrust end that the default fit window still covers \[s\].
-pub const AFTER_THRUST_S: f64 = 0.020;
+const AFTER_THRUST_S: f64 = 0.020;
 
 /// The part of a run a lumped fit sees \[s\] (pulse time: t = 0 at the pulse start).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

@@ -18,9 +18,9 @@ use crate::units::{G, INCH};
 use crate::Result;
 
 /// Sample interval of the reproduction \[s\] (10 kHz, as the tower data would be digitised).
-pub const DT_S: f64 = 1e-4;
+const DT_S: f64 = 1e-4;
 /// Simulated duration \[s\].
-pub const DURATION_S: f64 = 0.4;
+const DURATION_S: f64 = 0.4;
 
 /// One Table 1 row against one dummy parameter set.
 #[derive(Debug, Clone, Serialize)]

@@ -64,7 +64,7 @@ pub struct Outcome {
 }
 
 /// The spec of `run`: `base` with the run's `--set` values applied and checked.
-pub fn run_spec(base: &ScenarioSpec, src: &str, run: &Run) -> Result<ScenarioSpec> {
+fn run_spec(base: &ScenarioSpec, src: &str, run: &Run) -> Result<ScenarioSpec> {
     let mut spec = base.clone();
     for (k, v) in &run.values {
         spec.set(&format!("{k}={v}"))
