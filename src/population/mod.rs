@@ -10,10 +10,10 @@
 //! `<sex>:<weight><lb|kg>:<stature><in|cm>`, e.g. `male:245lb:74in`, `female:47kg:152cm`.
 
 pub mod ansur;
-pub mod anthropometry;
+mod anthropometry;
 pub mod generate;
 pub mod regression;
-pub mod sex;
+mod sex;
 
 pub use anthropometry::{parse_name, Anthropometry};
 pub use generate::{generate, occupant, to_ron};

@@ -5,12 +5,12 @@
 //! Layout: shared pieces at this level (effects, augmented simulator, noise model, gates,
 //! diagnostics, synthetic bench), the one forward-selection driver and parameter layout in
 //! [`select`], and each loop in its own folder: [`curve`] (measured curves, GLS) and [`tower`]
-//! (Table 1 turn statistics), each implementing [`select::SelectionProblem`].
+//! (Table 1 turn statistics), each implementing [`select::driver::SelectionProblem`].
 
 pub mod augmented;
 pub mod bench;
 pub mod curve;
-pub mod diagnose;
+mod diagnose;
 pub mod effects;
 pub mod gates;
 pub mod noise;

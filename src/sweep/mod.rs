@@ -4,6 +4,6 @@
 
 pub mod design;
 pub mod merge;
-pub mod plot;
+mod plot;
 pub mod runner;
 pub mod summary;

@@ -22,7 +22,7 @@ mod contacts;
 mod fields;
 mod functions;
 mod harness;
-pub mod header;
+mod header;
 mod planes;
 mod posture;
 mod reader;

@@ -17,7 +17,7 @@ pub mod options;
 pub mod prepare;
 mod problem;
 pub mod report;
-pub mod summary;
+mod summary;
 
 pub use options::LoopOptions;
 pub use prepare::prepare;

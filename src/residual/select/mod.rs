@@ -1,15 +1,10 @@
 //! What the curve loop ([`crate::residual::curve`]) and the tower loop ([`crate::residual::tower`]) share: the
-//! forward-selection driver over a [`SelectionProblem`], the parameter layout, and the verdict.
+//! forward-selection driver over a [`driver::SelectionProblem`], the parameter layout, and the verdict.
 
 pub mod driver;
 pub mod layout;
 pub mod verdict;
 
-pub use driver::{
-    cosine, forward_select, DriverOptions, Evaluation, HeldoutBudget, RecordOrder, Refit, Selection,
-    SelectionProblem,
-};
-pub use layout::{BlockOwner, ParamBlock, ParamLayout};
 pub use verdict::Verdict;
 
 #[cfg(test)]
