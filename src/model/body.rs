@@ -30,6 +30,8 @@ pub struct Occupant {
 }
 
 /// One rigid segment.
+///
+/// Default frame: the segment frame (origin at its C.G.).
 #[derive(Debug, Clone)]
 pub struct Segment {
     /// Name (`LT`, `CT`, ...).
@@ -47,6 +49,8 @@ pub struct Segment {
 }
 
 /// A contact ellipsoid.
+///
+/// Default frame: the owning segment's frame.
 #[derive(Debug, Clone)]
 pub struct Ellipsoid {
     /// Semi-axes along the ellipsoid's own x, y, z \[m\], each > 0.
@@ -72,6 +76,8 @@ pub enum JointKind {
 }
 
 /// One joint between a parent and a child segment.
+///
+/// Default frame: the parent and child segment frames, as each field says.
 #[derive(Debug, Clone)]
 pub struct Joint {
     /// Name (`P`, `W`, ...).
@@ -141,6 +147,8 @@ pub struct TorqueFunction {
 }
 
 /// An initial posture in the seat frame.
+///
+/// Default frame: the seat frame.
 #[derive(Debug, Clone)]
 pub struct Posture {
     /// Root (LT) C.G. position in the seat frame \[m\].
@@ -236,6 +244,8 @@ impl Seat {
 }
 
 /// The seat's pose in the inertial frame.
+///
+/// Default frame: the ground frame.
 #[derive(Debug, Clone)]
 pub struct SeatPose {
     /// Seat-frame origin in the inertial frame \[m\].
@@ -247,6 +257,8 @@ pub struct SeatPose {
 }
 
 /// A bounded plane: the parallelogram `origin + s edge_a + t edge_b`, `s, t` in [0, 1] (ATB three-point plane).
+///
+/// Default frame: the frame of its owner (`owner`): the seat frame, or the ground frame for aircraft and ground planes.
 #[derive(Debug, Clone)]
 pub struct Plane {
     /// Deck plane number.
@@ -432,6 +444,8 @@ pub struct Belt {
 }
 
 /// A point of a belt.
+///
+/// Default frame: the segment frame (the seat frame for an anchor).
 #[derive(Debug, Clone)]
 pub struct BeltPoint {
     /// Segment the point is on (the seat's name for anchors).

@@ -12,6 +12,8 @@ use crate::model::seat_motion::SeatState;
 use crate::spec::choice::PlaneOwner;
 
 /// The engine-inertial frame relative to the ground.
+///
+/// Default frame: the engine frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GroundFrame {
     /// Rotation from engine-inertial axes to ground axes (the seat's initial attitude).

@@ -15,6 +15,8 @@ pub enum Pulse {
 }
 
 /// A tabulated seat acceleration (ATB card C).
+///
+/// Default frame: the motion-reference frame its source states (card C: ground axes, or the seat's own).
 #[derive(Debug, Clone)]
 pub struct TablePulse {
     /// Sample times \[s\], finite, strictly increasing.
@@ -55,6 +57,8 @@ impl TablePulse {
 /// Parametric catapult + rocket acceleration, upward along the inertial vertical, in SI.
 /// Zero before `start_s`; linear rise to `peak_mps2` over `onset_s`; held `peak_hold_s`; linear fall to
 /// `sustain_mps2` over `transition_s`; held until `thrust_end_s`; linear fall to zero over `tail_s`; zero after.
+///
+/// Default frame: the tower's vertical (up along the rail), ground frame.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParametricPulse {
     /// Ignition \[s\].

@@ -127,6 +127,8 @@ struct Knot {
 }
 
 /// A prescribed seat acceleration history; see the module documentation.
+///
+/// Default frame: the engine frame (linear) and the seat axes (angular), as the module documentation says.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SeatMotion {
     time_s: Vec<f64>,

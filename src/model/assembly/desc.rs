@@ -14,6 +14,8 @@ use crate::spec::choice::PlaneOwner;
 use crate::spec::choice::WindMethod;
 
 /// A contact ellipsoid fixed in a body.
+///
+/// Default frame: the owning body's frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContactEllipsoid {
     /// Centre of the ellipsoid, body frame \[m\] (from the body's C.G.).
@@ -25,6 +27,8 @@ pub struct ContactEllipsoid {
 }
 
 /// One rigid body (ATB segment).
+///
+/// Default frame: the seat frame (initial pose); inertia and ellipsoids in the body frame.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BodyDesc {
     /// Unique name (used in errors, e.g. [`crate::Error::Diverged`]'s `location`).
@@ -57,6 +61,8 @@ pub enum JointType {
 }
 
 /// A joint between a parent and a child body.
+///
+/// Default frame: the parent and child body frames, as each field says.
 #[derive(Debug, Clone, PartialEq)]
 pub struct JointDesc {
     /// Unique name.
@@ -89,6 +95,8 @@ pub struct JointDesc {
 }
 
 /// A named contact plane fixed in the seat.
+///
+/// Default frame: the frame of its owner ([`PlaneOwner`]): the seat frame for seat planes, the engine frame at t = 0 for aircraft and ground planes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SeatPlane {
     /// Unique name (e.g. "seat pan").
@@ -101,6 +109,8 @@ pub struct SeatPlane {
 }
 
 /// A named belt anchor fixed in the seat.
+///
+/// Default frame: the seat frame.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SeatAnchor {
     /// Unique name.
@@ -110,6 +120,8 @@ pub struct SeatAnchor {
 }
 
 /// The seat's contact geometry and anchors (its motion is [`AssemblyDesc::motion`]).
+///
+/// Default frame: the seat frame.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SeatDesc {
     /// Contact planes, seat frame.
@@ -189,6 +201,8 @@ pub struct BeltDesc {
 }
 
 /// Everything an assembly is made of, before validation.
+///
+/// Default frame: the engine frame (gravity); each part states its own.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AssemblyDesc {
     /// Name of the assembly (used as the source name in validation errors).
@@ -247,6 +261,8 @@ pub enum WindBlockerDesc {
 }
 
 /// Wind on one body ellipsoid (ATB card F.7.b).
+///
+/// Default frame: the frame of `plane_frame` (see [`PlaneOwner`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct WindDesc {
     /// Name of the loaded body.
