@@ -55,4 +55,7 @@ fi
 # wall-clock fields aside: JSON keys and Markdown table cells named wall, progress bars
 find "$OUT" -type f \( -name '*.json' -o -name '*.md' -o -name '*.stdout' -o -name '*.stderr' -o -name '*.csv' -o -name '*.ron' \) -print0 |
   xargs -0 sed -i -E -e '/wall/d' -e '/elapsed|ETA/d' -e 's#'"$OUT"'#OUT#g'
+# the convergence table's last column is wall time per step (validate-multibody)
+find "$OUT" -type f \( -name 'validation.md' -o -name 'validate_multibody.stdout' \) -print0 |
+  xargs -0 -r sed -i -E 's/^(\| (default|half step|exact reference) \|.*\|) [0-9.]+ \|$/\1 wall \|/'
 echo "snapshot in $OUT"
