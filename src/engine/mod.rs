@@ -1,16 +1,19 @@
 //! The multibody engine: an ATB-style occupant of rigid bodies, joints, contacts and belts, moved by
 //! a prescribed seat, integrated by rapier.
 //!
-//! ## Frames (ATB convention: x forward, y right, z down)
-//! * **Engine-inertial frame** ("inertial" in this module): the seat frame at the pulse start, moving
-//!   at the seat's initial ground velocity (Galilean; [`crate::model::ground::GroundFrame`] relates it to still
-//!   air). Gravity is [`crate::model::assembly::desc::AssemblyDesc::gravity`], `(0, 0, +g)` for an upright seat. rapier integrates
-//!   the bodies here.
-//! * **Seat frame**: fixed in the seat; coincides with the engine-inertial frame until the pulse
+//! ## Frames (ATB convention: x forward, y right, z down; ARCHITECTURE.md "Frames")
+//! * **Engine frame**: the seat frame at the pulse start, moving at the seat's initial ground velocity
+//!   (Galilean; [`crate::model::ground::GroundFrame`] relates it to the ground frame). rapier integrates the
+//!   bodies here; every body state, force and torque of this module is in it unless its name says otherwise.
+//!   Gravity is [`crate::model::assembly::desc::AssemblyDesc::gravity`], `(0, 0, +g)` for an upright seat.
+//! * **Seat frame**: fixed in the seat; coincides with the engine frame until the pulse
 //!   starts, then moves and turns with the prescribed 6-DoF motion ([`crate::model::seat_motion::SeatMotion`]). Seat
 //!   planes, belt anchors and initial poses are given in it; recorded C.G. positions are in it.
 //! * **Body frames**: one per body, origin at the body's C.G. (required: rapier's multibody
 //!   dynamics assume it), axes fixed in the body; ellipsoids, joint points and belt points are in it.
+//! * **Ground frame** (still air; the decks' "inertial") and **aircraft frame** (at rest in the engine
+//!   frame): ground- and aircraft-fixed planes are fixed in them; the wind's velocity law and the recorded
+//!   seat attitude are relative to the ground.
 //! * **Joint frames**: fixed in parent and child, coinciding in the initial posture (the neutral
 //!   posture of the joint springs); see [`crate::model::assembly::desc::JointDesc::frame_in_parent`].
 //!

@@ -4,8 +4,8 @@ use nalgebra::Vector3;
 
 /// Time histories from t = 0 (pulse start) on. Every column has one entry per sample; nested
 /// columns are indexed `[element][sample]`. Frames follow ATB (x forward, y right, z down): the
-/// seat frame turns with the seat; "inertial" here is the engine-inertial frame (the seat frame at
-/// t = 0, see [`crate::model::seat_motion`]).
+/// seat frame turns with the seat; the engine frame is the seat frame at t = 0 (see
+/// [`crate::model::seat_motion`]).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Record {
     /// Body names, in assembly order.
@@ -34,7 +34,7 @@ pub struct Record {
     /// occupant**, in the axes of the plane's frame (seat axes for seat planes: a seat pan pushing
     /// up gives a negative z) \[N\].
     pub plane_force_n: Vec<Vec<Vector3<f64>>>,
-    /// Per wind allocation: wind force on its body, engine-inertial frame \[N\].
+    /// Per wind allocation: wind force on its body, engine frame \[N\].
     pub wind_force_n: Vec<Vec<Vector3<f64>>>,
     /// Per belt: largest span tension \[N\], >= 0 (the belt's only tension when it slides freely).
     pub belt_tension_n: Vec<Vec<f64>>,
@@ -43,20 +43,20 @@ pub struct Record {
     /// Per belt: tension of the last span (ATB's "end 2") \[N\], >= 0.
     pub belt_end2_tension_n: Vec<Vec<f64>>,
     /// Per joint: resistance torque on the child body (the parent gets the opposite),
-    /// engine-inertial axes [N m]; zero for joints without resistance.
+    /// engine-frame axes [N m]; zero for joints without resistance.
     pub joint_torque_nm: Vec<Vec<Vector3<f64>>>,
-    /// Total mechanical energy \[J\]: kinetic (translation + rotation, inertial frame) plus
-    /// gravitational potential `-sum m_i g . x_i` (inertial frame, zero at the inertial origin) plus
+    /// Total mechanical energy \[J\]: kinetic (translation + rotation, engine frame) plus
+    /// gravitational potential `-sum m_i g . x_i` (engine frame, zero at its origin) plus
     /// the elastic energy of the springs (see [`crate::engine::energy`]).
     pub energy_j: Vec<f64>,
-    /// The kinetic part of `energy_j` \[J\] (translation + rotation of every body, inertial frame).
+    /// The kinetic part of `energy_j` \[J\] (translation + rotation of every body, engine frame).
     pub kinetic_energy_j: Vec<f64>,
     /// Per body (when [`crate::engine::run::Settings::record_bodies`] is set): pose and velocity at each sample,
-    /// inertial frame (position of the C.G. \[m\], rotation body -> inertial, velocity [m/s], angular
+    /// engine frame (position of the C.G. \[m\], rotation body -> engine frame, velocity [m/s], angular
     /// velocity [rad/s]); empty otherwise.
     pub bodies: Vec<Vec<crate::engine::world::BodyKinematics>>,
     /// Per body (with `record_bodies`): total force applied by egress's force stages (contacts, belts,
-    /// settle damping; not gravity, not joint constraints), inertial frame \[N\].
+    /// settle damping; not gravity, not joint constraints), engine frame \[N\].
     pub applied_force_n: Vec<Vec<Vector3<f64>>>,
     /// Per belt: steps of the whole run (settle included) whose friction balance stopped short of its
     /// tolerance ([`crate::forces::belt::BeltState::unconverged_steps`]; 0 in a healthy run).
@@ -65,7 +65,7 @@ pub struct Record {
     /// step's friction balance, `[belt][sample][span]` \[m\].
     pub belt_span_reference_m: Vec<Vec<Vec<f64>>>,
     /// Per body (with `record_bodies`): total torque about the C.G. applied by egress's force stages
-    /// (including joint resistance torques), inertial frame [N m].
+    /// (including joint resistance torques), engine frame [N m].
     pub applied_torque_nm: Vec<Vec<Vector3<f64>>>,
     /// Largest joint gap \[m\]: distance between a joint's point on the parent and on the child,
     /// maximised over joints (a diagnostic of the joint method; 0 when there are no joints).

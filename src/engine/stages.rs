@@ -1,7 +1,7 @@
 //! The ordered stages of one time step; see [`STAGES`].
 //!
 //! Each stage is a function of the run's [`State`] (and the rapier [`World`] for the stages that
-//! touch it). Force stages accumulate into `State::force` / `State::torque` (inertial frame, about
+//! touch it). Force stages accumulate into `State::force` / `State::torque` (engine frame, about
 //! each body's C.G.) and into their own outputs; [`Stage::ApplyForces`] hands the totals to rapier,
 //! which holds them constant over the step.
 
@@ -117,7 +117,7 @@ pub fn divergence_check(a: &Assembly, s: &State) -> Result<()> {
     Ok(())
 }
 
-/// The plane `p`, fixed in `frame`, in the engine-inertial frame at time `t` [s] with the seat at `seat`.
+/// The plane `p`, fixed in `frame`, in the engine frame at time `t` [s] with the seat at `seat`.
 fn plane_at(
     p: &ContactPlane,
     frame: PlaneOwner,
@@ -134,7 +134,7 @@ fn plane_at(
     }
 }
 
-/// Contact ellipsoid `e` of a body in the inertial frame.
+/// Contact ellipsoid `e` of a body in the engine frame.
 fn ellipsoid_at(
     k: &crate::engine::world::BodyKinematics,
     e: &crate::model::assembly::desc::ContactEllipsoid,
@@ -365,7 +365,7 @@ fn wind_loads(a: &Assembly, s: &mut State) {
 }
 
 /// [`Stage::SettleDamping`]: while `t < 0`, force `-rate m_i (v_i - v_seat)` \[N\] and torque
-/// `-rate I_i w_i` [N m] on every body (`rate` [1/s], `I_i` the inertia tensor in the inertial frame).
+/// `-rate I_i w_i` [N m] on every body (`rate` [1/s], `I_i` the inertia tensor in the engine frame).
 pub fn settle_damping(a: &Assembly, s: &mut State, rate: f64) {
     if s.t >= 0.0 || rate == 0.0 {
         return;
@@ -403,7 +403,7 @@ pub fn apply_forces(a: &Assembly, world: &mut World, s: &State) -> Result<()> {
 }
 
 /// Kinetic energy (translation + rotation) and gravitational potential energy `-sum m_i g . x_i`
-/// of the bodies \[J\], inertial frame.
+/// of the bodies \[J\], engine frame.
 pub fn body_energy(a: &Assembly, s: &State) -> (f64, f64) {
     let d = a.desc();
     d.bodies.iter().zip(&s.bodies).fold((0.0, 0.0), |(ke, pe), (b, k)| {

@@ -14,47 +14,47 @@ use crate::model::seat_motion::SeatState;
 pub struct State {
     /// Current time \[s\] (negative during the settle phase, 0 at the pulse start).
     pub t: f64,
-    /// Seat state at `t`, inertial frame.
+    /// Seat state at `t`, engine frame.
     pub seat: SeatState,
-    /// Body poses and velocities at `t`, inertial frame.
+    /// Body poses and velocities at `t`, engine frame.
     pub bodies: Vec<BodyKinematics>,
     /// World-frame inverse inertia tensor of each body at `t` about its C.G. [1/(kg m^2)] (set by
     /// the body-state stage; the implicit joint damping uses it).
     pub inv_inertia: Vec<Matrix3<f64>>,
-    /// Force accumulated on each body this step, through its C.G., inertial frame \[N\].
+    /// Force accumulated on each body this step, through its C.G., engine frame \[N\].
     pub force: Vec<Vector3<f64>>,
-    /// Torque accumulated on each body this step, about its C.G., inertial frame [N m].
+    /// Torque accumulated on each body this step, about its C.G., engine frame [N m].
     pub torque: Vec<Vector3<f64>>,
     /// Loading history of each plane contact.
     pub plane_contacts: Vec<ContactState>,
-    /// Loading history and last contact normal (warm start, inertial frame) of each ellipsoid contact.
+    /// Loading history and last contact normal (warm start, engine frame) of each ellipsoid contact.
     pub ellipsoid_contacts: Vec<(ContactState, Option<Unit<Vector3<f64>>>)>,
     /// Each belt's span reference lengths, span loading histories and last span tensions.
     pub belts: Vec<BeltState>,
-    /// This step: total force of each seat plane on the occupant, inertial (= seat) axes \[N\].
+    /// This step: total force of each seat plane on the occupant, engine frame \[N\].
     pub plane_force: Vec<Vector3<f64>>,
     /// This step: each belt's end-span and largest span tensions \[N\].
     pub belt_tension: Vec<BeltTensions>,
-    /// This step: resistance torque on the child of each joint, inertial axes [N m].
+    /// This step: resistance torque on the child of each joint, engine-frame axes [N m].
     pub joint_torque: Vec<Vector3<f64>>,
-    /// Wind force on the body of each wind allocation, engine-inertial frame \[N\] (held between
+    /// Wind force on the body of each wind allocation, engine frame \[N\] (held between
     /// wind updates).
     pub wind_force: Vec<Vector3<f64>>,
-    /// Wind moment about the body's C.G. of each wind allocation, engine-inertial frame [N m].
+    /// Wind moment about the body's C.G. of each wind allocation, engine frame [N m].
     pub wind_moment: Vec<Vector3<f64>>,
-    /// Scratch: each wind law's pressure this step, engine-inertial frame \[Pa\].
+    /// Scratch: each wind law's pressure this step, engine frame \[Pa\].
     pub wind_pressure: Vec<Vector3<f64>>,
-    /// Scratch: the blocking ellipsoids of one wind allocation, engine-inertial frame.
+    /// Scratch: the blocking ellipsoids of one wind allocation, engine frame.
     pub wind_blockers: Vec<crate::forces::ellipsoid::PosedEllipsoid>,
     /// This step: elastic energy stored in contacts, belts and joint springs \[J\].
     pub elastic_energy: f64,
-    /// Scratch per belt: point positions, inertial frame \[m\].
+    /// Scratch per belt: point positions, engine frame \[m\].
     pub belt_points: Vec<Vec<Vector3<f64>>>,
-    /// Scratch per belt: forces at the points, inertial frame \[N\].
+    /// Scratch per belt: forces at the points, engine frame \[N\].
     pub belt_forces: Vec<Vec<Vector3<f64>>>,
     /// Scratch per belt: rate of change of each span's length [m/s].
     pub belt_length_rates: Vec<Vec<f64>>,
-    /// Scratch per belt: outward surface normal at each point on an ellipsoid, inertial frame.
+    /// Scratch per belt: outward surface normal at each point on an ellipsoid, engine frame.
     pub belt_normals: Vec<Vec<Option<Vector3<f64>>>>,
 }
 
@@ -88,7 +88,7 @@ impl State {
         }
     }
 
-    /// Add force `f` \[N\] acting at inertial point `x` \[m\] on body `b` (inertial frame).
+    /// Add force `f` \[N\] acting at point `x` \[m\] on body `b` (both in the engine frame).
     #[inline]
     pub fn add_force_at(&mut self, b: usize, f: &Vector3<f64>, x: &Vector3<f64>) {
         self.force[b] += f;

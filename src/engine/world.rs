@@ -1,4 +1,4 @@
-//! The rapier side: occupant bodies as dynamic rapier bodies in an inertial world, joined by impulse
+//! The rapier side: occupant bodies as dynamic rapier bodies in the engine frame, joined by impulse
 //! or multibody joints. No colliders: every contact, belt and joint resistance is a force computed by
 //! egress and applied as a user force ([`World::apply`]), held constant over one step (one substep).
 //!
@@ -12,27 +12,27 @@ use crate::model::assembly::desc::JointType;
 use crate::model::assembly::Assembly;
 use crate::spec::choice::JointMethod;
 
-/// Pose and velocity of one body, inertial frame.
+/// Pose and velocity of one body, engine frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BodyKinematics {
-    /// Position of the C.G. (body frame origin), inertial frame \[m\].
+    /// Position of the C.G. (body frame origin), engine frame \[m\].
     pub position: Vector3<f64>,
-    /// Rotation from the body frame to the inertial frame.
+    /// Rotation from the body frame to the engine frame.
     pub rotation: UnitQuaternion<f64>,
-    /// Velocity of the C.G., inertial frame [m/s].
+    /// Velocity of the C.G., engine frame [m/s].
     pub velocity: Vector3<f64>,
-    /// Angular velocity, inertial frame [rad/s].
+    /// Angular velocity, engine frame [rad/s].
     pub omega: Vector3<f64>,
 }
 
 impl BodyKinematics {
-    /// Velocity [m/s] of the body's material point at inertial position `x` \[m\].
+    /// Velocity [m/s] of the body's material point at engine-frame position `x` \[m\].
     #[inline]
     pub fn velocity_at(&self, x: &Vector3<f64>) -> Vector3<f64> {
         self.velocity + self.omega.cross(&(x - self.position))
     }
 
-    /// Inertial position \[m\] of the body-frame point `p` \[m\].
+    /// Engine-frame position \[m\] of the body-frame point `p` \[m\].
     #[inline]
     pub fn point(&self, p: &Vector3<f64>) -> Vector3<f64> {
         self.position + self.rotation * p
@@ -82,7 +82,7 @@ pub struct World {
 }
 
 impl World {
-    /// Build the world for `assembly` in its initial posture (seat frame = inertial frame at rest),
+    /// Build the world for `assembly` in its initial posture (seat frame = engine frame, at rest),
     /// stepping by `dt` \[s\] with `pgs_iterations` internal PGS iterations (impulse joints).
     pub fn new(assembly: &Assembly, method: JointMethod, dt: f64, pgs_iterations: usize) -> Self {
         let desc = assembly.desc();
@@ -190,7 +190,7 @@ impl World {
         self.method == JointMethod::Multibody && !self.qdot.is_empty()
     }
 
-    /// Read every body's current pose and velocity into `out` (inertial frame). For multibody links
+    /// Read every body's current pose and velocity into `out` (engine frame). For multibody links
     /// the velocities come from the body Jacobians times the generalized velocity (the rigid-body
     /// velocities rapier leaves after `step` are stale; NOTES §3).
     pub fn read(&mut self, out: &mut [BodyKinematics]) {
@@ -219,7 +219,7 @@ impl World {
     }
 
     /// Give every body the velocity of a rigid motion: C.G. velocity `velocity_at(x)` at its C.G. `x`
-    /// and angular velocity `omega` [rad/s], inertial frame (the occupant moving with a seat that
+    /// and angular velocity `omega` [rad/s], engine frame (the occupant moving with a seat that
     /// is already turning at the start). Multibody: the root's free joint takes the rigid motion and
     /// every other joint rate is zero.
     pub fn set_rigid_motion(
@@ -248,7 +248,7 @@ impl World {
         }
     }
 
-    /// Set the user force \[N\] (through the C.G.) and torque [N m] on body `i`, inertial frame,
+    /// Set the user force \[N\] (through the C.G.) and torque [N m] on body `i`, engine frame,
     /// replacing the previous ones; they act over the next [`step`](Self::step).
     pub fn apply(&mut self, i: usize, force: &Vector3<f64>, torque: &Vector3<f64>) {
         let rb = &mut self.bodies[self.handles[i]];

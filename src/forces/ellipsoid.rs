@@ -1,8 +1,8 @@
 //! Contact geometry of ATB contact ellipsoids: plane-ellipsoid (closed form, ATB `PLELP`) and
 //! ellipsoid-ellipsoid (support-function penetration depth, for segment pairs such as chin-chest).
 //!
-//! All positions and directions here are in one common frame, called "world" below (any inertial or
-//! seat-fixed frame works as long as every argument uses it). Lengths in m.
+//! All positions and directions here are in one common frame, called "world" below (egress passes the
+//! engine frame; any frame works as long as every argument uses it). Lengths in m.
 //!
 //! ## Plane-ellipsoid (ATB `PLELP`, read in the ATB source)
 //! With `A = diag(a, b, c)` the semi-axes, `R` the ellipsoid's rotation (body to world) and `n_b = R^T n`

@@ -1,7 +1,7 @@
 //! Windblast on contact ellipsoids, as ATB V.3 computes it (cards E.6 and F.7; routines WINDY,
 //! WIND_GRID and WIND_AREA, read in the ATB source and re-derived here).
 //!
-//! All vectors are in one common frame ("world": egress passes the engine-inertial frame), except
+//! All vectors are in one common frame ("world": egress passes the engine frame), except
 //! where a name says `_ground` (the ground's axes, in which ATB forms the pressure components).
 //!
 //! **Pressure.** The load per unit projected area is a vector `p` \[Pa\]:

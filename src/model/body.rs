@@ -199,7 +199,7 @@ pub struct Seat {
     pub source: String,
     /// The seat as a rigid body (motion prescribed).
     pub body: Segment,
-    /// Seat-frame pose in the inertial frame at t = 0.
+    /// Seat-frame pose in the ground frame at t = 0.
     pub initial_pose: SeatPose,
     /// Contact planes.
     pub planes: Vec<Plane>,
@@ -243,16 +243,16 @@ impl Seat {
     }
 }
 
-/// The seat's pose in the inertial frame.
+/// The seat's pose in the ground frame (ATB's inertial frame).
 ///
 /// Default frame: the ground frame.
 #[derive(Debug, Clone)]
 pub struct SeatPose {
-    /// Seat-frame origin in the inertial frame \[m\].
+    /// Seat-frame origin in the ground frame \[m\].
     pub position_m: Vector3<f64>,
-    /// Seat-frame axes in the inertial frame.
+    /// Seat-frame axes in the ground frame.
     pub orientation: Rotation3<f64>,
-    /// Velocity of the origin, inertial frame [m/s].
+    /// Velocity of the origin, ground frame [m/s].
     pub velocity_m_s: Vector3<f64>,
 }
 

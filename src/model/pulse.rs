@@ -10,7 +10,7 @@ use crate::spec::pulse::TableInterpolationSpec;
 pub enum Pulse {
     /// A table, linear interpolation.
     Table(TablePulse),
-    /// A parametric catapult + rocket pulse along the inertial vertical.
+    /// A parametric catapult + rocket pulse along the ground frame's vertical.
     Parametric(ParametricPulse),
 }
 
@@ -54,7 +54,7 @@ impl TablePulse {
     }
 }
 
-/// Parametric catapult + rocket acceleration, upward along the inertial vertical, in SI.
+/// Parametric catapult + rocket acceleration, upward along the ground frame's vertical, in SI.
 /// Zero before `start_s`; linear rise to `peak_mps2` over `onset_s`; held `peak_hold_s`; linear fall to
 /// `sustain_mps2` over `transition_s`; held until `thrust_end_s`; linear fall to zero over `tail_s`; zero after.
 ///

@@ -1,6 +1,6 @@
 //! Prescribed seat motion: a sampled 6-DoF acceleration history integrated to the seat's pose.
 //!
-//! Frames (see ARCHITECTURE.md): the **engine-inertial** frame is the seat frame at the pulse start
+//! Frames (see ARCHITECTURE.md): the **engine frame** is the seat frame at the pulse start
 //! (t = 0), moving at the seat's initial velocity relative to the ground ([`crate::model::ground::GroundFrame`]).
 //! It is Galilean (no acceleration, no rotation), so rapier integrates the bodies in it, gravity is
 //! constant in it, and an aircraft flying at the seat's initial velocity is at rest in it.
@@ -8,26 +8,26 @@
 //! The seat's accelerations are taken **piecewise linear** between samples (first-order hold, as
 //! in [`crate::lumped`]; or ATB's option-2 parabolas over pairs of intervals,
 //! [`SeatMotion::with_quadratic_pairs`]) and **zero outside** `[time_s[0], time_s[last]]`:
-//! * before the first sample (the settle phase) the seat is at rest at the engine-inertial origin,
+//! * before the first sample (the settle phase) the seat is at rest at the engine frame's origin,
 //!   its axes aligned with it;
 //! * from the first sample it moves from that pose with its initial angular velocity
-//!   ([`SeatMotion::with_initial_omega`]) and zero velocity in the engine-inertial frame;
+//!   ([`SeatMotion::with_initial_omega`]) and zero velocity in the engine frame;
 //! * after the last sample it coasts (constant velocity and angular velocity).
 //!
-//! The linear samples are given in one of two frames ([`LinearFrame`]): the engine-inertial frame
+//! The linear samples are given in one of two frames ([`LinearFrame`]): the engine frame
 //! (ATB card C with the motion-reference flag 0: the deck's ground axes, turned into the engine
 //! frame by the caller) or the seat's own moving axes (flag 1; also egress's older "along the rail"
 //! reading). The angular samples are in the seat's own axes (ATB card C angular columns).
 //!
 //! **Integration.** Position and velocity are polynomial in each interval when the linear samples
-//! are inertial, but the attitude driven by a body-axes angular acceleration has no closed form
+//! are in the engine frame, but the attitude driven by a body-axes angular acceleration has no closed form
 //! once the axis turns. The state (position, velocity, attitude quaternion, body rate) is therefore
 //! integrated by the classical 4th-order Runge-Kutta method on a fixed grid that subdivides every
 //! sample interval into steps of at most [`MAX_STEP_S`], and stored at every grid point; `state(t)`
 //! takes one RK4 step from the grid point before `t`. The accelerations are smooth inside a grid
 //! step (grid points include every sample), so the error is RK4's: for the ACES II deck (|w| < 10
 //! rad/s, |dw/dt| < 300 rad/s^2) below 1e-12 rad and 1e-12 m, at round-off level. Position and
-//! velocity of an inertial-frame linear history are exact (RK4 integrates a cubic exactly).
+//! velocity of an engine-frame linear history are exact (RK4 integrates a cubic exactly).
 //! Hand-written because no crate offers a prescribed-trajectory integrator with exact knot
 //! alignment and constant-time lookups.
 
@@ -43,7 +43,7 @@ pub const MAX_STEP_S: f64 = 1e-4;
 /// The frame a seat motion's linear accelerations are given in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum LinearFrame {
-    /// The engine-inertial frame (ATB card C motion reference 0, the ground axes; turned into the
+    /// The engine frame (ATB card C motion reference 0, the ground frame's axes; turned into the
     /// engine frame by the caller).
     #[default]
     Inertial,
@@ -51,26 +51,26 @@ pub enum LinearFrame {
     Seat,
 }
 
-/// The seat's state at one instant. Every vector is in the engine-inertial frame unless its name
+/// The seat's state at one instant. Every vector is in the engine frame unless its name
 /// says `_seat` (seat axes).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SeatState {
-    /// Position of the seat-frame origin, engine-inertial frame \[m\].
+    /// Position of the seat-frame origin, engine frame \[m\].
     pub position: Vector3<f64>,
-    /// Rotation from the seat frame to the engine-inertial frame.
+    /// Rotation from the seat frame to the engine frame.
     pub rotation: UnitQuaternion<f64>,
-    /// Velocity of the seat-frame origin, engine-inertial frame [m/s].
+    /// Velocity of the seat-frame origin, engine frame [m/s].
     pub velocity: Vector3<f64>,
-    /// Angular velocity of the seat, engine-inertial frame [rad/s].
+    /// Angular velocity of the seat, engine frame [rad/s].
     pub omega: Vector3<f64>,
-    /// Acceleration of the seat-frame origin, engine-inertial frame [m/s^2].
+    /// Acceleration of the seat-frame origin, engine frame [m/s^2].
     pub acceleration: Vector3<f64>,
-    /// Angular acceleration of the seat, engine-inertial frame [rad/s^2].
+    /// Angular acceleration of the seat, engine frame [rad/s^2].
     pub alpha: Vector3<f64>,
 }
 
 impl SeatState {
-    /// The seat at rest at the engine-inertial origin.
+    /// The seat at rest at the engine frame's origin.
     pub fn at_rest() -> Self {
         let z = Vector3::zeros();
         Self {
@@ -89,25 +89,25 @@ impl SeatState {
         self.rotation.inverse_transform_vector(&self.acceleration)
     }
 
-    /// Seat-frame coordinates \[m\] of the engine-inertial point `x` \[m\].
+    /// Seat-frame coordinates \[m\] of the engine-frame point `x` \[m\].
     #[inline]
     pub fn to_seat(&self, x: &Vector3<f64>) -> Vector3<f64> {
         self.rotation.inverse_transform_vector(&(x - self.position))
     }
 
-    /// Engine-inertial coordinates \[m\] of the seat-frame point `x_seat` \[m\].
+    /// Engine-frame coordinates \[m\] of the seat-frame point `x_seat` \[m\].
     #[inline]
     pub fn to_inertial(&self, x_seat: &Vector3<f64>) -> Vector3<f64> {
         self.position + self.rotation * x_seat
     }
 
-    /// Engine-inertial velocity [m/s] of the seat's material point at engine-inertial position `x` \[m\].
+    /// Engine-frame velocity [m/s] of the seat's material point at engine-frame position `x` \[m\].
     #[inline]
     pub fn velocity_at(&self, x: &Vector3<f64>) -> Vector3<f64> {
         self.velocity + self.omega.cross(&(x - self.position))
     }
 
-    /// Engine-inertial acceleration [m/s^2] of the seat's material point at engine-inertial position `x`.
+    /// Engine-frame acceleration [m/s^2] of the seat's material point at engine-frame position `x`.
     #[inline]
     pub fn acceleration_at(&self, x: &Vector3<f64>) -> Vector3<f64> {
         let r = x - self.position;
@@ -115,8 +115,8 @@ impl SeatState {
     }
 }
 
-/// Integration state at a grid point: position, velocity (engine-inertial), attitude (seat ->
-/// engine-inertial) and body rate (seat axes).
+/// Integration state at a grid point: position, velocity (engine frame), attitude (seat ->
+/// engine frame) and body rate (seat axes).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Knot {
     t: f64,
@@ -149,7 +149,7 @@ impl SeatMotion {
 
     /// From samples: `time_s` \[s\] strictly increasing, first sample `>= 0` (t = 0 is the pulse
     /// start; the settle phase runs before it); `linear` acceleration of the seat-frame origin in the
-    /// engine-inertial frame [m/s^2] (ATB axes: an upward ejection is along `-z`); `angular_seat` the
+    /// engine frame [m/s^2] (ATB axes: an upward ejection is along `-z`); `angular_seat` the
     /// seat's angular acceleration in its own axes [rad/s^2]. Errors name the offending sample.
     pub fn new(time_s: Vec<f64>, linear: Vec<Vector3<f64>>, angular_seat: Vec<Vector3<f64>>) -> Result<Self> {
         Self::in_frame(time_s, linear, angular_seat, LinearFrame::Inertial)
@@ -208,7 +208,7 @@ impl SeatMotion {
     }
 
     /// A sampled history along one direction: `accel[i]` [m/s^2] times the unit vector `dir`
-    /// (engine-inertial), zero angular acceleration.
+    /// (engine frame), zero angular acceleration.
     pub fn along(dir: Vector3<f64>, time_s: Vec<f64>, accel: &[f64]) -> Result<Self> {
         let lin = accel.iter().map(|a| *a * dir).collect();
         let n = time_s.len();

@@ -36,8 +36,8 @@ fn positive(v: impl Iterator<Item = f64>) -> Vec<f64> {
 }
 
 impl LoadCell {
-    /// Append one sample given in the inertial frame: force `f_n` \[N\] and moment `m_nm` [N m] on the
-    /// distal subtree, and `child` the child body's rotation (body -> inertial).
+    /// Append one sample given in the engine frame: force `f_n` \[N\] and moment `m_nm` [N m] on the
+    /// distal subtree, and `child` the child body's rotation (body -> engine frame).
     pub fn push_inertial(&mut self, child: &UnitQuaternion<f64>, f_n: &Vector3<f64>, m_nm: &Vector3<f64>) {
         self.force_n.push(child.inverse_transform_vector(f_n));
         self.moment_nm.push(child.inverse_transform_vector(m_nm));

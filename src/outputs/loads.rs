@@ -87,7 +87,7 @@ pub fn joint_load(a: &Assembly, r: &Record, name: &str) -> Result<LoadCell> {
     Ok(out)
 }
 
-/// Inertial acceleration of body `name`'s C.G. per sample, inertial frame [m/s^2].
+/// Acceleration of body `name`'s C.G. per sample (gravity not removed), engine frame [m/s^2].
 pub fn body_accel(a: &Assembly, r: &Record, name: &str) -> Result<Vec<Vector3<f64>>> {
     let b = body_index(a, name, "accelerations")?;
     check_record(r, "accelerations")?;

@@ -188,7 +188,7 @@ impl Relaxation {
 /// belt's settled span reference lengths.
 #[derive(Debug, Clone, PartialEq)]
 struct SettledPose {
-    /// Per body: C.G. position (engine-inertial frame \[m\]) and orientation.
+    /// Per body: C.G. position (engine frame \[m\]) and orientation.
     bodies: Vec<(Vector3<f64>, UnitQuaternion<f64>)>,
     /// Per joint: the child's joint frame.
     frames_in_child: Vec<UnitQuaternion<f64>>,

@@ -222,11 +222,11 @@ pub struct TorqueRowSpec {
 pub enum PostureFrameSpec {
     /// The seat frame.
     Seat,
-    /// The ATB inertial frame, with the seat's pose in it at t = 0.
+    /// The ground frame (ATB's inertial frame), with the seat's pose in it at t = 0.
     Inertial {
-        /// Seat-frame origin in the inertial frame \[in\].
+        /// Seat-frame origin in the ground frame \[in\].
         seat_origin_in: V3,
-        /// Seat-frame orientation in the inertial frame: yaw, pitch, roll \[deg\].
+        /// Seat-frame orientation in the ground frame: yaw, pitch, roll \[deg\].
         seat_yaw_pitch_roll_deg: V3,
     },
 }

@@ -44,14 +44,14 @@ pub enum TableInterpolationSpec {
 /// ATB card C.2.a motion-reference flag: the frame of a vehicle table's linear columns.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 pub enum MotionReferenceSpec {
-    /// Flag 0: the inertial (ground) axes.
+    /// Flag 0: the ground frame's axes (ATB's inertial frame).
     #[default]
     Inertial,
     /// Flag 1: the vehicle's own moving axes.
     Vehicle,
 }
 
-/// Parametric catapult + rocket acceleration along the tower (inertial up), as data:
+/// Parametric catapult + rocket acceleration along the tower (up in the ground frame), as data:
 /// zero before `start_s`; linear rise to `peak_g` over `onset_s`; held `peak_hold_s`; linear fall to `sustain_g`
 /// over `transition_s`; held until `thrust_end_s`; linear fall to zero over `tail_s`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -38,7 +38,7 @@ pub enum JointNeutral {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 pub enum CardCReading {
     /// As ATB reads them: in the frame the table's motion-reference flag names (the ACES II deck: 0,
-    /// inertial; ATB's VEHPOS).
+    /// the ground frame, ATB's inertial frame; ATB's VEHPOS).
     #[default]
     Deck,
     /// egress's older reading: along the seat's own moving axes, whatever the flag says.

@@ -23,7 +23,7 @@ pub struct SeatSpec {
     pub notes: Vec<String>,
     /// The seat as a rigid segment.
     pub body: SegmentSpec,
-    /// Seat-frame pose in the inertial frame at t = 0.
+    /// Seat-frame pose in the ground frame (ATB's inertial frame) at t = 0.
     pub initial_pose: PoseSpec,
     /// Contact planes.
     pub planes: Vec<PlaneSpec>,
@@ -46,7 +46,7 @@ pub struct SeatSpec {
     pub wind: Option<WindSpec>,
 }
 
-/// A pose of the seat frame in the inertial frame.
+/// A pose of the seat frame in the ground frame.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PoseSpec {

@@ -221,9 +221,9 @@ pub struct AssemblyDesc {
     pub belts: Vec<BeltDesc>,
     /// Prescribed seat motion from t = 0 (the pulse).
     pub motion: SeatMotion,
-    /// Gravitational acceleration in the inertial frame [m/s^2]; ATB upright: `(0, 0, +g)` (z down).
+    /// Gravitational acceleration in the engine frame [m/s^2]; ATB upright: `(0, 0, +g)` (z down).
     pub gravity: Vector3<f64>,
-    /// The engine-inertial frame relative to the ground (still air).
+    /// The engine frame relative to the ground frame (still air).
     pub ground: GroundFrame,
     /// Wind pressure laws, referred to by index from `wind`.
     pub wind_pressures: Vec<WindPressureDesc>,

@@ -1,10 +1,10 @@
 //! Scenario -> multibody assembly: the validated ATB occupant and seat (`body`) converted into the
 //! engine's SI description (`multibody::AssemblyDesc`), with the what-if options applied.
 //!
-//! Frames. The engine's inertial frame is the seat frame at t = 0 (ATB axes: x forward, y right,
+//! Frames. The engine frame is the seat frame at t = 0 (ATB axes: x forward, y right,
 //! z down; origin at the seat reference point, which is also the seat segment's C.G. in ATB's
 //! convention). The aircraft moves at constant velocity, so aircraft-fixed planes (floor, rudder
-//! pedals) are fixed in that inertial frame; their deck coordinates (aircraft frame) are transformed
+//! pedals) are fixed in the engine frame; their deck coordinates (aircraft frame) are transformed
 //! with the seat's initial pose. Gravity is `R_seat^T (0, 0, g)`: the ACES II seat is pitched 13 deg.
 //!
 //! Modelling notes (also in the run summary): ATB E.7 joint-torque functions (the ACES II shoulders)

@@ -12,10 +12,10 @@ use crate::spec::pulse::{MotionReferenceSpec, TableInterpolationSpec};
 use crate::spec::scenario::{CardCReading, PulseChoice, ScenarioSpec};
 use crate::{Error, Result};
 
-/// The seat's prescribed motion in the engine-inertial frame (the seat frame at t = 0, moving at the
+/// The seat's prescribed motion in the engine frame (the seat frame at t = 0, moving at the
 /// seat's initial ground velocity), the rail axis (seat frame) and the 1e-4 s grid the pulse is
 /// reported on. A card C table is read as the scenario's `card_c` says: ATB's motion-reference flag
-/// (the ACES II deck: 0, inertial ground axes, turned into the engine frame by the seat's initial
+/// (the ACES II deck: 0, the ground frame's axes, turned into the engine frame by the seat's initial
 /// attitude) or the seat's own axes.
 pub(super) fn seat_motion(
     spec: &ScenarioSpec,
