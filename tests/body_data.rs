@@ -1,12 +1,13 @@
 //! Occupant and seat data: the built-in RON files against independent numbers, and bad input rejected cleanly.
 
 use egress::model::body::EjectionConfig;
-use egress::model::body::{BeltPointFriction, ContactLaw, JointKind, Quantity};
+use egress::model::body::{BeltPointFriction, ContactLaw, Quantity};
 use egress::model::load::{
     builtin_occupant, builtin_seat, load_occupant, load_occupant_str, load_seat_str, BUILTIN_OCCUPANTS,
     BUILTIN_SEATS,
 };
 use egress::model::pulse::Pulse;
+use egress::spec::choice::JointKind;
 use egress::spec::choice::PlaneOwner;
 use egress::units::{DEG, FOOT, G, INCH, LBF, LBF_IN, LB_MASS};
 use egress::Error;
@@ -136,12 +137,8 @@ fn unknown_builtin_is_an_input_error() {
 fn knee_is_a_pin_about_the_lateral_axis() {
     let o = builtin_occupant("gebod-50m").unwrap();
     let rk = o.joints.iter().find(|j| j.name == "RK").unwrap();
-    match &rk.kind {
-        JointKind::Pin { axis_in_parent, .. } => {
-            assert!((axis_in_parent.into_inner() - nalgebra::Vector3::y()).norm() < 1e-12)
-        }
-        k => panic!("RK is {k:?}"),
-    }
+    assert_eq!(rk.kind, JointKind::Pin, "RK");
+    assert!((rk.pin_axis_in_parent().into_inner() - nalgebra::Vector3::y()).norm() < 1e-12);
     // GEBOD B.4 knee: quadratic 1.8 in lb / deg^2 -> 1.8 * LBF_IN / DEG^2 N m / rad^2; stop 60 deg.
     let f = &rk.resistance.flexure;
     assert!(close(f.quadratic_n_m_per_rad2, 1.8 * LBF_IN / (DEG * DEG), 1e-9));

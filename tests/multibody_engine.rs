@@ -899,7 +899,7 @@ fn points_welded_to_the_turning_aces2_seat_keep_their_seat_frame_cg() {
         tp.t_s.clone(),
         tp.accel_mps2.clone(),
         tp.angular_accel_rad_s2.clone(),
-        LinearFrame::Inertial,
+        LinearFrame::Engine,
     )
     .unwrap();
     let pts: Vec<(f64, Vector3<f64>)> = (0..16)
@@ -938,7 +938,7 @@ fn aces2_seat_trajectory_matches_atbs_run_of_the_deck() {
     let Pulse::Table(tp) = &seat.pulse else { panic!("aces2 has a table pulse") };
     let r0 = UnitQuaternion::from_rotation_matrix(&seat.initial_pose.orientation);
     let lin = tp.accel_mps2.iter().map(|a| r0.inverse_transform_vector(a)).collect();
-    let m = SeatMotion::in_frame(tp.t_s.clone(), lin, tp.angular_accel_rad_s2.clone(), LinearFrame::Inertial)
+    let m = SeatMotion::in_frame(tp.t_s.clone(), lin, tp.angular_accel_rad_s2.clone(), LinearFrame::Engine)
         .unwrap();
     let atb = [
         (0.1, [22.72536, 0.00462, -0.47059], None),

@@ -9,10 +9,9 @@
 //!   the other four flexure values; a pin joint has no torsion spring (its torsion values must be 0).
 //! - B.5: viscous, Coulomb, Coulomb full-friction angular velocity.
 
+use crate::spec::choice::JointKind;
 use crate::spec::common::V3;
-use crate::spec::occupant::{
-    EllipsoidSpec, JointKindSpec, JointResistanceSpec, JointSpec, JointSpringSpec, SegmentSpec,
-};
+use crate::spec::occupant::{EllipsoidSpec, JointResistanceSpec, JointSpec, JointSpringSpec, SegmentSpec};
 use crate::{Error, Result};
 
 /// One segment's cards.
@@ -132,8 +131,8 @@ impl Body {
     pub fn joint_spec(&self, j: usize) -> Result<JointSpec> {
         let c = &self.joints[j];
         let kind = match c.kind {
-            0 => JointKindSpec::Ball,
-            1 => JointKindSpec::Pin,
+            0 => JointKind::Ball,
+            1 => JointKind::Pin,
             k => return Err(self.err(c.line, format!("card B.3 joint {} field 3 (joint type): {k} is not supported (egress models ball 0 and pin 1 joints)", c.name))),
         };
         let s = &c.spring;
@@ -157,8 +156,8 @@ impl Body {
             return Err(self.err(c.spring_line, format!("card B.4 joint {} field 6 (torsion linear): {}: a joint-torque function for torsion is not supported (egress does not model it)", c.name, s[5])));
         }
         let torsion = match kind {
-            JointKindSpec::Ball => Some(spring(&s[5..])),
-            JointKindSpec::Pin => {
+            JointKind::Ball => Some(spring(&s[5..])),
+            JointKind::Pin => {
                 if let Some(i) = (5..10).find(|&i| s[i] != 0.0) {
                     return Err(self.err(c.spring_line, format!("card B.4 joint {} field {} (torsion): {} on a pin joint is not supported (egress does not model it)", c.name, i + 1, s[i])));
                 }

@@ -3,6 +3,7 @@
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
 use crate::model::pulse::Pulse;
+use crate::spec::choice::JointKind;
 use crate::spec::choice::PlaneOwner;
 use crate::{Error, Result};
 
@@ -61,20 +62,6 @@ pub struct Ellipsoid {
     pub orientation: Rotation3<f64>,
 }
 
-/// Joint kinematics.
-#[derive(Debug, Clone, PartialEq)]
-pub enum JointKind {
-    /// Ball and socket: three rotational degrees of freedom.
-    Ball,
-    /// Pin about the joint frame's y axis.
-    Pin {
-        /// Pin axis in the parent segment frame (unit).
-        axis_in_parent: Unit<Vector3<f64>>,
-        /// Pin axis in the child segment frame (unit).
-        axis_in_child: Unit<Vector3<f64>>,
-    },
-}
-
 /// One joint between a parent and a child segment.
 ///
 /// Default frame: the parent and child segment frames, as each field says.
@@ -98,6 +85,18 @@ pub struct Joint {
     pub frame_in_child: Rotation3<f64>,
     /// Resistive torque characteristics.
     pub resistance: JointResistance,
+}
+
+impl Joint {
+    /// A pin joint's axis in the parent segment frame (unit): the joint frame's y axis.
+    pub fn pin_axis_in_parent(&self) -> Unit<Vector3<f64>> {
+        Unit::new_normalize(self.frame_in_parent * Vector3::y())
+    }
+
+    /// A pin joint's axis in the child segment frame (unit): the joint frame's y axis.
+    pub fn pin_axis_in_child(&self) -> Unit<Vector3<f64>> {
+        Unit::new_normalize(self.frame_in_child * Vector3::y())
+    }
 }
 
 /// A polynomial joint spring `T = k1 θ + k2 θ^2 + k3 θ^3` (θ the flexure or torsion angle), or a

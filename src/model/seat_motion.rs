@@ -46,7 +46,7 @@ pub enum LinearFrame {
     /// The engine frame (ATB card C motion reference 0, the ground frame's axes; turned into the
     /// engine frame by the caller).
     #[default]
-    Inertial,
+    Engine,
     /// The seat's own moving axes (ATB motion reference 1; egress's older rail-axis reading).
     Seat,
 }
@@ -152,7 +152,7 @@ impl SeatMotion {
     /// engine frame [m/s^2] (ATB axes: an upward ejection is along `-z`); `angular_seat` the
     /// seat's angular acceleration in its own axes [rad/s^2]. Errors name the offending sample.
     pub fn new(time_s: Vec<f64>, linear: Vec<Vector3<f64>>, angular_seat: Vec<Vector3<f64>>) -> Result<Self> {
-        Self::in_frame(time_s, linear, angular_seat, LinearFrame::Inertial)
+        Self::in_frame(time_s, linear, angular_seat, LinearFrame::Engine)
     }
 
     /// As [`Self::new`], with the linear samples given in `frame`.
@@ -287,7 +287,7 @@ impl SeatMotion {
     fn rate(&self, t: f64, k: &Knot) -> (Vector3<f64>, Vector3<f64>, Quaternion<f64>, Vector3<f64>) {
         let (lin, alpha_seat) = self.inputs(t);
         let a = match self.frame {
-            LinearFrame::Inertial => lin,
+            LinearFrame::Engine => lin,
             LinearFrame::Seat => UnitQuaternion::new_normalize(k.q) * lin,
         };
         let dq = k.q * Quaternion::from_imag(k.w_seat) * 0.5;
@@ -366,7 +366,7 @@ impl SeatMotion {
         let rotation = UnitQuaternion::new_normalize(k.q);
         let (lin, alpha_seat) = self.inputs(t);
         let acceleration = match self.frame {
-            LinearFrame::Inertial => lin,
+            LinearFrame::Engine => lin,
             LinearFrame::Seat => rotation * lin,
         };
         SeatState {

@@ -76,3 +76,13 @@ pub enum JointMethod {
     /// angular DOF damping is set to zero.
     Multibody,
 }
+
+/// The kind of a joint (ATB card B.3.A joint type).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum JointKind {
+    /// Ball and socket (ATB type 0): three rotational degrees of freedom.
+    Ball,
+    /// Pin (ATB type 1): rotation about the y axis of the joint frame
+    /// ([`crate::model::body::Joint::pin_axis_in_parent`]).
+    Pin,
+}

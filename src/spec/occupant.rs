@@ -5,6 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::common::V3;
+use crate::spec::choice::JointKind;
 
 /// An occupant file (`occupants/*.ron`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -77,15 +78,6 @@ pub struct EllipsoidSpec {
     pub centre_m: Option<V3>,
 }
 
-/// Joint kind (ATB card B.3.A joint type).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum JointKindSpec {
-    /// Ball and socket (ATB type 0).
-    Ball,
-    /// Pin (ATB type 1): rotation about the y axis of the joint frame.
-    Pin,
-}
-
 /// One joint (ATB cards B.3, B.4, B.5).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -97,7 +89,7 @@ pub struct JointSpec {
     /// Child segment name (ATB "Seg J+1").
     pub child: String,
     /// Ball or pin.
-    pub kind: JointKindSpec,
+    pub kind: JointKind,
     /// Joint location relative to the parent C.G., parent frame \[in\].
     pub location_in_parent_in: Option<V3>,
     /// Joint location relative to the parent C.G., parent frame \[m\].

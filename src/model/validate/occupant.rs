@@ -7,11 +7,10 @@ use std::collections::{HashMap, HashSet, VecDeque};
 use nalgebra::{Rotation3, Vector3};
 
 use super::ctx::{vec3, Ctx};
-use crate::model::body::{Joint, JointKind, JointResistance, JointSpring, Posture, Segment};
+use crate::model::body::{Joint, JointResistance, JointSpring, Posture, Segment};
 use crate::model::validate::segment::ROOT;
-use crate::spec::occupant::{
-    JointKindSpec, JointResistanceSpec, JointSpec, JointSpringSpec, PostureFrameSpec, PostureSpec,
-};
+use crate::spec::choice::JointKind;
+use crate::spec::occupant::{JointResistanceSpec, JointSpec, JointSpringSpec, PostureFrameSpec, PostureSpec};
 use crate::units::{DEG, INCH, LBF_IN};
 use crate::Result;
 
@@ -97,12 +96,12 @@ fn resistance(
     ctx: &Ctx,
     path: &str,
     r: &JointResistanceSpec,
-    kind: JointKindSpec,
+    kind: JointKind,
     torque_ids: &HashMap<u32, usize>,
 ) -> Result<JointResistance> {
     let flexure_refused = match kind {
-        JointKindSpec::Ball => None,
-        JointKindSpec::Pin => None,
+        JointKind::Ball => None,
+        JointKind::Pin => None,
     };
     let flexure = spring(ctx, &format!("{path}flexure."), &r.flexure, torque_ids, flexure_refused)?;
     let torsion_refused =
@@ -192,13 +191,7 @@ pub(super) fn joint(
         ctx.rotation(&format!("{path}parent_frame_yaw_pitch_roll_deg"), j.parent_frame_yaw_pitch_roll_deg)?;
     let fc =
         ctx.rotation(&format!("{path}child_frame_yaw_pitch_roll_deg"), j.child_frame_yaw_pitch_roll_deg)?;
-    let kind = match j.kind {
-        JointKindSpec::Ball => JointKind::Ball,
-        JointKindSpec::Pin => JointKind::Pin {
-            axis_in_parent: nalgebra::Unit::new_normalize(fp * Vector3::y()),
-            axis_in_child: nalgebra::Unit::new_normalize(fc * Vector3::y()),
-        },
-    };
+    let kind = j.kind;
     Ok(Joint {
         name: j.name.clone(),
         parent,

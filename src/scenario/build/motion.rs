@@ -47,7 +47,7 @@ pub(super) fn seat_motion(
             Pulse::Table(tp) => {
                 let (frame, lin) = match (spec.card_c, tp.motion_reference) {
                     (CardCReading::Deck, MotionReferenceSpec::Inertial) => (
-                        LinearFrame::Inertial,
+                        LinearFrame::Engine,
                         tp.accel_mps2.iter().map(|a| r_seat.inverse() * a * k).collect(),
                     ),
                     (CardCReading::Deck, MotionReferenceSpec::Vehicle) | (CardCReading::SeatAxes, _) => {

@@ -8,8 +8,8 @@ use std::collections::BTreeMap;
 use super::laws::spring;
 use crate::forces::joint::{AngularSpring, ElasticLaw, JointDamping, ResistanceLaw};
 use crate::model::assembly::desc::{BodyDesc, ContactEllipsoid, JointDesc, JointType};
-use crate::model::body::JointKind as BodyJointKind;
 use crate::model::body::{Occupant, Posture, Seat};
+use crate::spec::choice::JointKind;
 use crate::spec::scenario::{JointNeutral, ScenarioSpec};
 use crate::{Error, Result};
 
@@ -133,7 +133,7 @@ pub(super) fn joints(spec: &ScenarioSpec, occ: &Occupant, notes: &mut Vec<String
             return Err(refused("torsion"));
         }
         let (kind, res_kind) = match &j.kind {
-            BodyJointKind::Ball => {
+            JointKind::Ball => {
                 let torsion = match &r.torsion {
                     Some(t) => spring(t)?,
                     None => AngularSpring::new([0.0; 3], f64::MAX, [0.0; 3], 0.0)?,
@@ -147,7 +147,7 @@ pub(super) fn joints(spec: &ScenarioSpec, occ: &Occupant, notes: &mut Vec<String
                 };
                 (JointType::Ball, kind)
             }
-            BodyJointKind::Pin { .. } => {
+            JointKind::Pin => {
                 let kind = match r.flexure.torque_function {
                     Some(k) => {
                         e7.push(format!("{} (function {}, pin)", j.name, occ.torque_functions[k].id));
