@@ -53,15 +53,69 @@ fn file_name(path: &Path) -> Result<String> {
         .ok_or_else(|| Error::input(user_path(path), "output path has no file name"))
 }
 
-/// Write `bytes` to `path` atomically (uniquely named hidden sibling, then rename).
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    if path.is_dir() {
-        return Err(Error::input(user_path(path), "is a folder; an output file path is needed here"));
+/// How an output file reaches its path.
+#[derive(Debug, PartialEq)]
+enum Destination {
+    /// A regular file (or none yet) at this path: replaced atomically. For a symlink, the path is
+    /// the file the link names, so the link stays and its target is replaced.
+    Replace(PathBuf),
+    /// Not a regular file (a device, a FIFO, a socket, `/dev/stdout`): opened and written in place,
+    /// never replaced.
+    Direct,
+}
+
+/// Where `bytes` for `path` go. Paths under `/dev` and `/proc` (`/dev/stdout`, `/dev/full`,
+/// `/proc/self/fd/1`) are written directly whatever they resolve to: replacing the file behind
+/// `/dev/stdout` would unlink what the shell redirected into.
+fn destination(path: &Path) -> Result<Destination> {
+    let folder = || Error::input(user_path(path), "is a folder; an output file path is needed here");
+    if path.starts_with("/dev") || path.starts_with("/proc") {
+        return if path.is_dir() { Err(folder()) } else { Ok(Destination::Direct) };
     }
-    let dir = parent_of(path)?;
+    let Ok(link) = std::fs::symlink_metadata(path) else {
+        return Ok(Destination::Replace(path.to_path_buf()));
+    };
+    if link.is_dir() {
+        return Err(folder());
+    }
+    if link.is_file() {
+        return Ok(Destination::Replace(path.to_path_buf()));
+    }
+    if !link.file_type().is_symlink() {
+        return Ok(Destination::Direct);
+    }
+    match std::fs::metadata(path) {
+        Ok(m) if m.is_dir() => Err(folder()),
+        Ok(m) if m.is_file() => {
+            Ok(Destination::Replace(std::fs::canonicalize(path).map_err(|e| Error::io(path, e))?))
+        }
+        Ok(_) => Ok(Destination::Direct),
+        // a dangling link: the file it names is created (relative targets from the link's folder)
+        Err(_) => {
+            let target = std::fs::read_link(path).map_err(|e| Error::io(path, e))?;
+            let base = path.parent().unwrap_or(Path::new(""));
+            Ok(Destination::Replace(base.join(target)))
+        }
+    }
+}
+
+/// Write `bytes` to `path`: a regular file atomically (a uniquely named hidden sibling, then
+/// rename), through a symlink to the file it names, and a device, FIFO or `/dev/stdout` directly.
+/// Nothing that is not a regular file is ever replaced. Errors name `path` as the user gave it.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let target = match destination(path)? {
+        Destination::Direct => {
+            use std::io::Write;
+            let written =
+                std::fs::OpenOptions::new().write(true).open(path).and_then(|mut f| f.write_all(bytes));
+            return written.map_err(|e| Error::io(path, e));
+        }
+        Destination::Replace(target) => target,
+    };
+    let dir = parent_of(&target)?;
     remove_stale(&dir);
-    let tmp = dir.join(temp_name(&file_name(path)?, "tmp"));
-    let written = std::fs::write(&tmp, bytes).and_then(|_| std::fs::rename(&tmp, path));
+    let tmp = dir.join(temp_name(&file_name(&target)?, "tmp"));
+    let written = std::fs::write(&tmp, bytes).and_then(|_| std::fs::rename(&tmp, &target));
     written.map_err(|e| {
         let _ = std::fs::remove_file(&tmp);
         Error::io(path, e)
@@ -208,6 +262,61 @@ mod tests {
             std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
         v.sort();
         v
+    }
+
+    #[test]
+    fn a_symlinked_output_is_written_through_and_stays_a_link() {
+        let d = scratch("symlink");
+        std::fs::write(d.join("real.csv"), "old").unwrap();
+        std::os::unix::fs::symlink("real.csv", d.join("link.csv")).unwrap();
+        write_atomic(&d.join("link.csv"), b"new").unwrap();
+        assert!(std::fs::symlink_metadata(d.join("link.csv")).unwrap().file_type().is_symlink());
+        assert_eq!(std::fs::read_to_string(d.join("real.csv")).unwrap(), "new");
+        // a dangling link: the file it names is made
+        std::os::unix::fs::symlink("made.csv", d.join("dangling.csv")).unwrap();
+        write_atomic(&d.join("dangling.csv"), b"x").unwrap();
+        assert!(std::fs::symlink_metadata(d.join("dangling.csv")).unwrap().file_type().is_symlink());
+        assert_eq!(std::fs::read_to_string(d.join("made.csv")).unwrap(), "x");
+        assert_eq!(listing(&d), ["dangling.csv", "link.csv", "made.csv", "real.csv"]);
+    }
+
+    #[test]
+    fn a_fifo_is_written_into_not_replaced() {
+        use std::io::Read;
+        use std::os::unix::ffi::OsStrExt;
+        use std::os::unix::fs::{FileTypeExt, OpenOptionsExt};
+        let d = scratch("fifo");
+        let fifo = d.join("pipe");
+        let c = std::ffi::CString::new(fifo.as_os_str().as_bytes()).unwrap();
+        // SAFETY: `c` is a valid NUL-terminated path; mkfifo only reads it.
+        assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+        // the reading end first, non-blocking, so that a writer that replaced the FIFO instead of
+        // writing into it leaves it empty rather than hanging the test
+        let mut reader =
+            std::fs::OpenOptions::new().read(true).custom_flags(libc::O_NONBLOCK).open(&fifo).unwrap();
+        write_atomic(&fifo, b"through the pipe").unwrap();
+        let mut got = Vec::new();
+        let _ = reader.read_to_end(&mut got);
+        assert_eq!(got, b"through the pipe");
+        assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo(), "still a FIFO");
+        assert_eq!(listing(&d), ["pipe"]);
+    }
+
+    #[test]
+    fn device_and_stdout_paths_are_written_directly() {
+        use std::os::unix::fs::FileTypeExt;
+        assert_eq!(destination(Path::new("/dev/null")).unwrap(), Destination::Direct);
+        assert_eq!(destination(Path::new("/dev/stdout")).unwrap(), Destination::Direct);
+        assert_eq!(destination(Path::new("/proc/self/fd/1")).unwrap(), Destination::Direct);
+        // checked before the write below, so that a regression cannot replace the device
+        assert_eq!(destination(Path::new("/dev/full")).unwrap(), Destination::Direct);
+        let e = write_atomic(Path::new("/dev/full"), b"x").unwrap_err().to_string();
+        assert!(e.contains("/dev/full"), "{e}");
+        assert!(
+            std::fs::metadata("/dev/full").unwrap().file_type().is_char_device(),
+            "/dev/full is not replaced"
+        );
+        assert!(destination(Path::new("/dev")).is_err());
     }
 
     #[test]

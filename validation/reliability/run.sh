@@ -184,6 +184,24 @@ t "synth --out at an existing file" 2 "afile" -- "$EG" synth --tests 1 --out afi
 t "tower-loop --out at an existing file" 2 "afile" -- "$EG" tower-loop --out afile
 t "atb compare --out /proc/c" 2 "/proc/c" -- "$EG" atb compare run0 "$ROOT/validation/atb/reference/base.csv" --out /proc/c
 
+# ok NAME: count a check done by hand (the previous command's status)
+ok() {
+    if [[ "$1" == "0" ]]; then PASS=$((PASS + 1)); printf 'PASS  %s\n' "$2" | tee -a "$W/results.txt"
+    else FAIL=$((FAIL + 1)); printf 'FAIL  %s\n' "$2" | tee -a "$W/results.txt"; fi
+}
+section "an output that is not a regular file is written through or into, never replaced (issue 23)"
+LUMPED=("$EG" lumped "$ROOT/validation/paper/table2/tower-145lb-bilinear.ron" --tower $TOWER)
+printf 'old' > real.csv && ln -sf real.csv link.csv
+t "lumped --csv through a symlink" 0 "" -- "${LUMPED[@]}" --csv link.csv
+[[ -L link.csv ]] && grep -q 'time\[s\]' real.csv; ok $? "the symlink stays a link and its target holds the CSV"
+t "lumped --csv /dev/stdout" 0 'time\[s\]' -- "${LUMPED[@]}" --csv /dev/stdout
+"${LUMPED[@]}" --csv /dev/stdout > redirected.csv 2>/dev/null; grep -q 'time\[s\]' redirected.csv; ok $? "--csv /dev/stdout redirected into a file writes the CSV into it"
+t "lumped --csv /dev/full" 2 "/dev/full" -- "${LUMPED[@]}" --csv /dev/full
+[[ -c /dev/full ]]; ok $? "/dev/full is still a device"
+rm -f fifo && mkfifo fifo && { timeout 60 cat fifo > fromfifo & }
+t "lumped --csv into a FIFO" 0 "" -- "${LUMPED[@]}" --csv fifo
+wait; [[ -p fifo ]] && grep -q 'time\[s\]' fromfifo; ok $? "the FIFO is still a FIFO and its reader got the CSV"
+
 # ---------------------------------------------------------------- 5. messages
 section "every message names the flag, file, line or field, and the cause"
 t "reduce raw.csv with --out missing" 2 "required arguments.*--out.*Usage|Usage: egress reduce" -- "$EG" reduce raw.csv
