@@ -121,6 +121,47 @@ fn another_sweep_in_the_same_folder_is_refused_and_a_bad_key_named() {
 }
 
 #[test]
+fn a_folder_in_use_by_a_live_sweep_is_refused_a_stale_lock_taken_and_another_shard_refused() {
+    let d = dir("lock");
+    let o = d.to_str().unwrap();
+    let args = ["sweep", "--no-settle", "--duration", "0.01", "--vary", "pulse_scale=1,2", "--out", o];
+    egress(&args);
+    let lock = d.join("sweep.lock");
+    assert!(!lock.exists(), "a finished sweep leaves no lock");
+    let before = std::fs::read(d.join("summary.csv")).unwrap();
+    // held by a live process (this test)
+    std::fs::write(&lock, format!("{}\n", std::process::id())).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_egress")).args(args).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let msg = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        msg.contains("in use by another sweep") && msg.contains(&std::process::id().to_string()),
+        "{msg}"
+    );
+    // left by a process that is gone: taken over, and removed at the end
+    std::fs::write(&lock, "4000000000\n").unwrap();
+    egress(&args);
+    assert!(!lock.exists());
+    assert_eq!(std::fs::read(d.join("summary.csv")).unwrap(), before);
+    // shard 2 of 2 into shard 1's folder: refused, the folder as it was
+    let s = dir("shard-into-other");
+    let so = s.to_str().unwrap();
+    let shard = |i: &str| {
+        Command::new(env!("CARGO_BIN_EXE_egress"))
+            .args(["sweep", "--no-settle", "--duration", "0.01", "--vary", "pulse_scale=1,2", "--shard", i])
+            .args(["--out", so])
+            .output()
+            .unwrap()
+    };
+    assert!(shard("1/2").status.success());
+    let first = std::fs::read(s.join("summary.csv")).unwrap();
+    let out = shard("2/2");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("another shard's folder"));
+    assert_eq!(std::fs::read(s.join("summary.csv")).unwrap(), first);
+}
+
+#[test]
 fn settle_key_ignores_pulse_only_keys_and_sees_pre_pulse_ones() {
     let key = |kv: &[&str]| {
         let mut s = ScenarioSpec::default_for("gebod-50m", "aces2");

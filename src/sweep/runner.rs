@@ -78,6 +78,82 @@ fn row_path(out: &Path, run: &Run) -> PathBuf {
     out.join("rows").join(format!("{}.csv", run.name()))
 }
 
+/// The lock file a running sweep holds in its `--out` folder: one sweep process per folder.
+pub const LOCK_FILE: &str = "sweep.lock";
+
+/// `--out`'s lock, held while the sweep runs and removed when it ends (also on an error). A lock
+/// left by a process that is no longer alive (a killed sweep) is stale and taken over.
+struct SweepLock {
+    path: PathBuf,
+}
+
+impl SweepLock {
+    fn take(out: &Path) -> Result<SweepLock> {
+        let path = out.join(LOCK_FILE);
+        for _ in 0..2 {
+            match std::fs::OpenOptions::new().write(true).create_new(true).open(&path) {
+                Ok(mut f) => {
+                    use std::io::Write;
+                    writeln!(f, "{}", std::process::id()).map_err(|e| Error::io(&path, e))?;
+                    return Ok(SweepLock { path });
+                }
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                    let text = std::fs::read_to_string(&path).unwrap_or_default();
+                    let pid: Option<u32> = text.trim().parse().ok();
+                    let alive = pid.is_some_and(|p| Path::new(&format!("/proc/{p}")).exists());
+                    if alive || !cfg!(target_os = "linux") {
+                        return Err(Error::input(
+                            "--out",
+                            format!(
+                                "{} is in use by another sweep (process {}, {}); wait for it to end or use another folder",
+                                out.display(),
+                                pid.map_or("?".to_string(), |p| p.to_string()),
+                                path.display()
+                            ),
+                        ));
+                    }
+                    // stale: its process is gone
+                    let _ = std::fs::remove_file(&path);
+                }
+                Err(e) => return Err(Error::io(&path, e)),
+            }
+        }
+        Err(Error::input("--out", format!("{}: could not take {LOCK_FILE}", out.display())))
+    }
+}
+
+impl Drop for SweepLock {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.path);
+    }
+}
+
+/// Refuse a folder whose `rows/` holds rows of runs outside this shard: another shard's folder
+/// (its `summary.csv` would be replaced by this shard's rows). Each shard has its own `--out`.
+fn refuse_other_shards_rows(sw: &Sweep, runs: &[Run]) -> Result<()> {
+    let mine: std::collections::BTreeSet<String> = runs.iter().map(|r| format!("{}.csv", r.name())).collect();
+    let Ok(entries) = std::fs::read_dir(sw.out.join("rows")) else { return Ok(()) };
+    let mut other: Vec<String> = entries
+        .flatten()
+        .filter_map(|e| e.file_name().into_string().ok())
+        .filter(|n| n.ends_with(".csv") && !mine.contains(n))
+        .collect();
+    other.sort();
+    match other.first() {
+        None => Ok(()),
+        Some(first) => Err(Error::input(
+            "--out",
+            format!(
+                "{} holds rows of {} run(s) outside shard {}/{} (e.g. rows/{first}): another shard's folder; give each shard its own --out",
+                sw.out.display(),
+                other.len(),
+                sw.shard.index,
+                sw.shard.count
+            ),
+        )),
+    }
+}
+
 /// Run `sw`.
 pub fn run_sweep(sw: &Sweep, progress: bool) -> Result<Outcome> {
     let runs = sw.shard.select(&sw.design.runs);
@@ -98,6 +174,7 @@ pub fn run_sweep(sw: &Sweep, progress: bool) -> Result<Outcome> {
         ));
     }
     std::fs::create_dir_all(sw.out.join("rows")).map_err(|e| Error::io(&sw.out, e))?;
+    let _lock = SweepLock::take(&sw.out)?;
     match std::fs::read_to_string(&head) {
         Ok(h) if h != sw.header => {
             return Err(Error::input(
@@ -108,6 +185,7 @@ pub fn run_sweep(sw: &Sweep, progress: bool) -> Result<Outcome> {
         Ok(_) => {}
         Err(_) => write_atomic(&head, sw.header.as_bytes())?,
     }
+    refuse_other_shards_rows(sw, runs)?;
     let pending: Vec<(usize, &Run)> =
         runs.iter().enumerate().filter(|(_, r)| !row_path(&sw.out, r).exists()).collect();
     let skipped = runs.len() - pending.len();
