@@ -162,6 +162,44 @@ fn a_folder_in_use_by_a_live_sweep_is_refused_a_stale_lock_taken_and_another_sha
 }
 
 #[test]
+fn resume_checks_every_done_row_and_names_a_damaged_one() {
+    let d = dir("resume-check");
+    let o = d.to_str().unwrap();
+    let args = ["sweep", "--no-settle", "--duration", "0.01", "--vary", "pulse_scale=1,2", "--out", o];
+    egress(&args);
+    let whole = std::fs::read(d.join("summary.csv")).unwrap();
+    let row = d.join("rows").join("r0001.csv");
+    let good = std::fs::read_to_string(&row).unwrap();
+    let resumed = |text: &str| {
+        std::fs::write(&row, text).unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_egress")).args(args).output().unwrap();
+        (out.status.code(), String::from_utf8_lossy(&out.stderr).into_owned())
+    };
+    // cut short (the last cells and the line end gone)
+    let (code, msg) = resumed(&good[..good.len() / 2]);
+    assert_eq!(code, Some(2), "{msg}");
+    assert!(msg.contains("rows/r0001.csv:1"), "{msg}");
+    // a number edited, the format kept: only the checksum sees it
+    let cells: Vec<&str> = good.trim_end().split(',').collect();
+    let j = cells.iter().rposition(|c| c.parse::<f64>().is_ok_and(|x| x != 0.0)).unwrap();
+    let mut edited: Vec<String> = cells.iter().map(|c| c.to_string()).collect();
+    edited[j] = format!("{}", edited[j].parse::<f64>().unwrap() * 2.0);
+    let (code, msg) = resumed(&(edited.join(",") + "\n"));
+    assert_eq!(code, Some(2), "{msg}");
+    assert!(msg.contains("checksum") && msg.contains("r0001"), "{msg}");
+    // another run's value of the varied key
+    let (code, msg) = resumed(&good.replacen(",1,", ",2,", 1));
+    assert_eq!(code, Some(2), "{msg}");
+    assert!(msg.contains("pulse_scale"), "{msg}");
+    // restored, the resume gives the same bytes; a deleted row is run again
+    resumed(&good);
+    assert_eq!(std::fs::read(d.join("summary.csv")).unwrap(), whole);
+    std::fs::remove_file(&row).unwrap();
+    egress(&args);
+    assert_eq!(std::fs::read(d.join("summary.csv")).unwrap(), whole);
+}
+
+#[test]
 fn settle_key_ignores_pulse_only_keys_and_sees_pre_pulse_ones() {
     let key = |kv: &[&str]| {
         let mut s = ScenarioSpec::default_for("gebod-50m", "aces2");

@@ -5,5 +5,6 @@
 pub mod design;
 pub mod merge;
 mod plot;
+pub mod row_check;
 pub mod runner;
 pub mod summary;

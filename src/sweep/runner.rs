@@ -3,8 +3,10 @@
 //! ([`crate::scenario::settle::settle_key`]: pulse-only keys share a settle), then the pulse runs, all on
 //! rayon's pool with a progress bar (stderr; hidden when stderr is not a terminal).
 //!
-//! The output folder: `rows/<id>.csv` holds each finished run's row (written whole), so an
-//! interrupted sweep started again skips the runs already done; `summary.csv` is the header (the
+//! The output folder: `rows/<id>.csv` holds each finished run's row (written whole, after its
+//! SHA-256 in `rows/<id>.sha256`), so an interrupted sweep started again skips the runs already
+//! done, each checked first (the row contract, its id and inputs, its checksum); `sweep.lock` is held
+//! while a sweep runs in the folder; `summary.csv` is the header (the
 //! sweep's provenance as `#` lines, then the column names) and the rows of this shard in id order,
 //! the same bytes however the sweep was split, interrupted or threaded. `runs/<id>/` holds a run's
 //! `simulate` outputs on request.
@@ -16,14 +18,16 @@ use std::time::Instant;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
+use crate::io::temp_name::user_path;
 use crate::io::write::write_atomic;
 use crate::outputs::simulate::simulate_settled;
 use crate::outputs::write::write_outputs;
 use crate::scenario::build::build;
-use crate::scenario::provenance::Provenance;
+use crate::scenario::provenance::{sha256_hex, Provenance};
 use crate::scenario::settle::{settle_key, settle_with, Relaxation, Settled};
 use crate::spec::scenario::ScenarioSpec;
 use crate::sweep::design::{Design, Run, Shard};
+use crate::sweep::row_check::{check_row, columns, record};
 use crate::sweep::summary::{metrics, row};
 use crate::{Error, Result};
 
@@ -76,6 +80,48 @@ fn run_spec(base: &ScenarioSpec, src: &str, run: &Run) -> Result<ScenarioSpec> {
 
 fn row_path(out: &Path, run: &Run) -> PathBuf {
     out.join("rows").join(format!("{}.csv", run.name()))
+}
+
+/// The SHA-256 of a run's row, written before the row (`rows/<id>.sha256`).
+fn checksum_path(out: &Path, run: &Run) -> PathBuf {
+    out.join("rows").join(format!("{}.sha256", run.name()))
+}
+
+/// Check every row this shard finds already done (a resumed sweep) before any is trusted: the row
+/// contract of `summary.csv` ([`check_row`]), one line, the run's own id and input values, and the
+/// checksum written beside it. A damaged row is an input error naming its file and what is wrong.
+fn check_done_rows(sw: &Sweep, runs: &[Run]) -> Result<()> {
+    let names_line = sw.header.lines().last().unwrap_or_default();
+    let cols = columns("header.txt", sw.header.lines().count(), &format!("{names_line}\n"))?;
+    for run in runs {
+        let path = row_path(&sw.out, run);
+        let Ok(text) = std::fs::read_to_string(&path) else { continue };
+        let file = user_path(&path);
+        let damaged = |why: String| {
+            Error::input_at(&file, 1, format!("{why}: a damaged row (delete it to run {} again)", run.name()))
+        };
+        let id = check_row(&file, 1, &text, &cols, sw.design.runs.len())?;
+        if text.lines().count() != 1 {
+            return Err(damaged("more than one line".into()));
+        }
+        if format!("r{id:04}") != run.name() {
+            return Err(damaged(format!("it holds run r{id:04}, not {}", run.name())));
+        }
+        let rec = record(&text).unwrap_or_default();
+        for (j, (key, value)) in run.values.iter().enumerate() {
+            if rec.get(1 + j) != Some(value.as_str()) {
+                return Err(damaged(format!("column {} `{key}` is not this run's value `{value}`", j + 2)));
+            }
+        }
+        let sum = std::fs::read_to_string(checksum_path(&sw.out, run)).unwrap_or_default();
+        if sum.trim() != sha256_hex(text.as_bytes()) {
+            return Err(damaged(format!(
+                "its checksum (rows/{}.sha256) is missing or does not match: the row was cut or edited",
+                run.name()
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// The lock file a running sweep holds in its `--out` folder: one sweep process per folder.
@@ -189,6 +235,7 @@ pub fn run_sweep(sw: &Sweep, progress: bool) -> Result<Outcome> {
     let pending: Vec<(usize, &Run)> =
         runs.iter().enumerate().filter(|(_, r)| !row_path(&sw.out, r).exists()).collect();
     let skipped = runs.len() - pending.len();
+    check_done_rows(sw, runs)?;
     // build every pending run; a run that does not build is a row with its error
     let built: Vec<std::result::Result<_, String>> =
         pending.par_iter().map(|(i, _)| build(&specs[*i], &sw.src).map_err(|e| e.to_string())).collect();
@@ -261,7 +308,10 @@ pub fn run_sweep(sw: &Sweep, progress: bool) -> Result<Outcome> {
                 }
                 metrics(&s).map_err(|e| e.to_string())
             })();
-            let r = write_atomic(&row_path(&sw.out, run), row(run, &outcome).as_bytes());
+            // the checksum first: a row on disk always has its checksum beside it
+            let text = row(run, &outcome);
+            let r = write_atomic(&checksum_path(&sw.out, run), sha256_hex(text.as_bytes()).as_bytes())
+                .and_then(|_| write_atomic(&row_path(&sw.out, run), text.as_bytes()));
             bar.inc(1);
             r
         })
