@@ -286,3 +286,41 @@ fn import_with_a_gebod_body_and_a_body_that_does_not_fit() {
         &["renamed.ain", "XT", "not the deck occupant's"],
     );
 }
+
+/// An imported scenario names its occupant and seat relative to itself, and a scenario file's
+/// relative paths are read relative to the file: the folder runs from anywhere, moved or not, and
+/// gives the run `simulate --atb` gives.
+#[test]
+fn an_imported_scenario_runs_from_any_folder() {
+    let d = tmp("relative");
+    let _ = std::fs::remove_dir_all(&d);
+    let deck = format!("{}/{DECKS}/ejection.lin", env!("CARGO_MANIFEST_DIR"));
+    ok(&["atb", "import", &deck, "--out", d.join("imported").to_str().unwrap()]);
+    let sc = std::fs::read_to_string(d.join("imported/scenario.ron")).unwrap();
+    assert!(sc.contains("occupant: \"occupant.ron\"") && sc.contains("seat: \"seat.ron\""), "{sc}");
+    // moved, and run from another folder
+    std::fs::rename(d.join("imported"), d.join("moved")).unwrap();
+    let elsewhere = std::env::temp_dir();
+    let run = |args: &[&str]| {
+        let out =
+            Command::new(env!("CARGO_BIN_EXE_egress")).current_dir(&elsewhere).args(args).output().unwrap();
+        assert_eq!(out.status.code(), Some(0), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    };
+    let a = d.join("from-scenario");
+    let b = d.join("from-deck");
+    let scenario = d.join("moved/scenario.ron");
+    run(&[
+        "simulate",
+        "--scenario",
+        scenario.to_str().unwrap(),
+        "--duration",
+        "0.005",
+        "--out",
+        a.to_str().unwrap(),
+    ]);
+    run(&["simulate", "--atb", &deck, "--duration", "0.005", "--out", b.to_str().unwrap()]);
+    assert!(
+        rows(&a.join("history.csv")) == rows(&b.join("history.csv")),
+        "the scenario's run differs from the deck's"
+    );
+}

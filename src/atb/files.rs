@@ -8,7 +8,6 @@ use ron::ser::PrettyConfig;
 use serde::Serialize;
 
 use crate::atb::import::Imported;
-use crate::io::temp_name::user_path;
 use crate::io::write::write_atomic;
 use crate::spec::scenario::ScenarioSpec;
 use crate::{Error, Result};
@@ -54,9 +53,9 @@ impl Imported {
         let header = |what: &str| {
             format!("// {what} imported by `egress atb import` from the ATB deck {deck} (\"{}\"). Deck units: in, lb, s, deg.", self.title)
         };
-        // the scenario names the files where the user will find them (not a run's staging folder)
-        let (occupant, seat) = (user_path(&w.occupant), user_path(&w.seat));
-        let scenario = self.scenario(Path::new(&occupant), Path::new(&seat));
+        // the scenario names its two sibling files relative to itself, as a scenario file's paths
+        // are read, so the folder works from anywhere and wherever it is moved
+        let scenario = self.scenario(Path::new("occupant.ron"), Path::new("seat.ron"));
         let texts = [
             (&w.occupant, to_ron(&header("Occupant"), &self.occupant)?),
             (&w.seat, to_ron(&header("Seat"), &self.seat)?),

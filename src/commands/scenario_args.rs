@@ -4,11 +4,12 @@
 //! ([`ScenarioArgs`]); what those run, a scenario file, an ATB deck or the flags ([`RunArgs`]); and
 //! the lumped fits' window ([`FitWindowArg`]).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use crate::atb::import::import_deck;
 use crate::io::ron::parse_ron;
 use crate::io::temp_name::user_path;
+use crate::model::load::{BUILTIN_OCCUPANTS, BUILTIN_SEATS};
 use crate::paper::pulse::TowerStats;
 use crate::scenario::provenance::Provenance;
 use crate::spec::choice::JointMethod;
@@ -169,6 +170,27 @@ impl ScenarioArgs {
     }
 }
 
+/// A scenario file's relative paths (occupant, seat, pulse CSV) are relative to the scenario file
+/// itself, so it runs the same from any folder; built-in and population names are names, not paths.
+fn relative_to_scenario(spec: &mut ScenarioSpec, scenario: &Path) {
+    let Some(dir) = scenario.parent().filter(|d| !d.as_os_str().is_empty()) else { return };
+    let resolve = |name: &mut String| {
+        if Path::new(name.as_str()).is_relative() {
+            *name = dir.join(name.as_str()).display().to_string();
+        }
+    };
+    let is_name = |n: &str| BUILTIN_OCCUPANTS.contains(&n) || crate::population::parse_name(n).is_some();
+    if !is_name(&spec.occupant) {
+        resolve(&mut spec.occupant);
+    }
+    if !BUILTIN_SEATS.contains(&spec.seat.as_str()) {
+        resolve(&mut spec.seat);
+    }
+    if let PulseChoice::Csv(path) = &mut spec.pulse {
+        resolve(path);
+    }
+}
+
 /// What to run: a scenario file, an ATB deck, or the flags alone (`simulate`, `compare`; `sweep`
 /// takes the scenario file and the flags).
 #[derive(clap::Args, Debug, Clone)]
@@ -223,7 +245,9 @@ impl RunArgs {
         let (mut spec, src) = match (&self.scenario, &self.atb) {
             (Some(p), _) => {
                 let text = crate::io::input::read_text(p)?;
-                (parse_ron::<ScenarioSpec>(&p.display().to_string(), &text)?, p.display().to_string())
+                let mut spec = parse_ron::<ScenarioSpec>(&p.display().to_string(), &text)?;
+                relative_to_scenario(&mut spec, p);
+                (spec, p.display().to_string())
             }
             (None, Some(deck)) => {
                 let imported = import_deck(deck, self.body.as_deref())?;
