@@ -125,7 +125,7 @@ fn check_done_rows(sw: &Sweep, runs: &[Run]) -> Result<()> {
 }
 
 /// The lock file a running sweep holds in its `--out` folder: one sweep process per folder.
-pub const LOCK_FILE: &str = "sweep.lock";
+const LOCK_FILE: &str = "sweep.lock";
 
 /// `--out`'s lock, held while the sweep runs and removed when it ends (also on an error). A lock
 /// left by a process that is no longer alive (a killed sweep) is stale and taken over.
