@@ -141,7 +141,11 @@ fn written_files_read_back_equal() {
     let sc: egress::spec::scenario::ScenarioSpec = hand(w.scenario.to_str().unwrap());
     assert_eq!(sc.duration_s, imported.run.end_time_s());
     assert_eq!(sc.settle_s, 0.0);
-    assert_eq!(sc.occupant, w.occupant.display().to_string());
+    // the scenario names its sibling files relative to itself (a scenario file's paths are read so)
+    let folder = w.scenario.parent().unwrap();
+    assert_eq!(folder.join(&sc.occupant), w.occupant);
+    assert_eq!(folder.join(&sc.seat), w.seat);
+    assert_eq!((sc.occupant.as_str(), sc.seat.as_str()), ("occupant.ron", "seat.ron"));
 }
 
 /// A deck cut short anywhere before its last card G.3.a (line 453; the H cards after it are not
