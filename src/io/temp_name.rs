@@ -40,3 +40,9 @@ pub fn user_path(path: &Path) -> String {
     }
     out.display().to_string()
 }
+
+/// Whether process `pid` is alive: this process, or one `/proc` lists. Off Linux, where `/proc` does
+/// not tell, every process counts as alive, so nothing a live process may own is taken from it.
+pub fn process_alive(pid: u32) -> bool {
+    pid == std::process::id() || !cfg!(target_os = "linux") || Path::new(&format!("/proc/{pid}")).exists()
+}

@@ -12,7 +12,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::io::temp_name::{parse_temp_name, temp_name, user_path};
+use crate::io::temp_name::{parse_temp_name, process_alive, temp_name, user_path};
 use crate::{Error, Result};
 
 /// Marker file in every output folder egress writes; only such folders (or empty ones) are replaced.
@@ -28,7 +28,7 @@ fn remove_stale(dir: &Path) {
     for e in entries.flatten() {
         let name = e.file_name();
         let Some((_, pid)) = name.to_str().and_then(parse_temp_name) else { continue };
-        if pid == std::process::id() || Path::new(&format!("/proc/{pid}")).exists() {
+        if process_alive(pid) {
             continue;
         }
         let p = e.path();

@@ -18,7 +18,7 @@ use std::time::Instant;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::io::temp_name::user_path;
+use crate::io::temp_name::{process_alive, user_path};
 use crate::io::write::write_atomic;
 use crate::outputs::simulate::simulate_settled;
 use crate::outputs::write::write_outputs;
@@ -146,8 +146,9 @@ impl SweepLock {
                 Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
                     let text = std::fs::read_to_string(&path).unwrap_or_default();
                     let pid: Option<u32> = text.trim().parse().ok();
-                    let alive = pid.is_some_and(|p| Path::new(&format!("/proc/{p}")).exists());
-                    if alive || !cfg!(target_os = "linux") {
+                    // off Linux a lock is always held (liveness cannot be told there); on Linux one
+                    // naming no live process (or nothing readable) is stale
+                    if pid.is_some_and(process_alive) || !cfg!(target_os = "linux") {
                         return Err(Error::input(
                             "--out",
                             format!(
