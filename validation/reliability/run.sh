@@ -256,6 +256,12 @@ else
     FAIL=$((FAIL + 1)); echo "FAIL  o7 does not hold the second run whole" | tee -a "$W/results.txt"
 fi
 
+# ---------------------------------------------------------------- 6b. case files of later rounds
+# Each `cases_*.sh` beside this script adds sections with the same `t` checker (issue 23 onwards).
+for cases in "$HERE"/cases_*.sh; do
+    [[ -f "$cases" ]] && source "$cases"
+done
+
 # ---------------------------------------------------------------- 7. faults: disk full, kill -9
 if (( QUICK == 0 )); then
     section "faults: a full disk and kill -9 leave no partial files and no mixed folders"
