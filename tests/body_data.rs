@@ -1,7 +1,8 @@
 //! Occupant and seat data: the built-in RON files against independent numbers, and bad input rejected cleanly.
 
 use egress::model::body::EjectionConfig;
-use egress::model::body::{BeltPointFriction, ContactLaw, Quantity};
+use egress::forces::belt::PointFriction;
+use egress::model::body::{ContactLaw, Quantity};
 use egress::model::load::{
     builtin_occupant, builtin_seat, load_occupant, load_occupant_str, load_seat_str, BUILTIN_OCCUPANTS,
     BUILTIN_SEATS,
@@ -219,7 +220,7 @@ fn aces2_harness_is_three_belts_of_9_18_18_points() {
     let n: Vec<usize> = h.belts.iter().map(|b| b.points.len()).collect();
     assert_eq!(n, [9, 18, 18]);
     let anchor = &h.belts[0].points[0];
-    assert!(anchor.segment == "SEAT" && anchor.friction == BeltPointFriction::Locked);
+    assert!(anchor.segment == "SEAT" && anchor.friction == PointFriction::Locked);
     assert!((anchor.location_m / INCH - nalgebra::Vector3::new(2.9906, -8.0, 0.3825)).norm() < 1e-9);
     assert!(close(s.functions[h.belts[1].force_strain].form.eval(0.01), 250.0 * LBF, 1e-6));
 }

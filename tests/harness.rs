@@ -5,7 +5,6 @@
 use egress::forces::belt::{BeltLaw, BeltSurface, PointFriction};
 use egress::forces::contact::{ContactState, ForceLaw};
 use egress::forces::function::ForceFunction;
-use egress::model::body::BeltPointFriction;
 use egress::model::load::{builtin_seat, load_seat_str};
 use egress::Error;
 use nalgebra::{Matrix3, Vector3};
@@ -474,12 +473,13 @@ fn aces2_points_follow_the_deck_friction_fields() {
     let h = s.harness.as_ref().unwrap();
     for (b, locked_at) in h.belts.iter().zip([vec![0, 4, 8], vec![0, 17], vec![0, 17]]) {
         for (i, p) in b.points.iter().enumerate() {
-            match p.friction {
-                BeltPointFriction::Locked => assert!(locked_at.contains(&i), "{} point {i} locked", b.name),
-                BeltPointFriction::Coulomb { function, mu_along } => {
+            match (p.friction, p.friction_function) {
+                (PointFriction::Locked, None) => assert!(locked_at.contains(&i), "{} point {i} locked", b.name),
+                (PointFriction::Coulomb { mu }, Some(function)) => {
                     assert!(!locked_at.contains(&i), "{} point {i}", b.name);
-                    assert_eq!((s.functions[function].id, mu_along), (16, 0.99));
+                    assert_eq!((s.functions[function].id, mu), (16, 0.99));
                 }
+                other => panic!("{} point {i}: friction and its function disagree: {other:?}", b.name),
             }
         }
     }
@@ -501,7 +501,8 @@ fn points_on_an_ellipsoid_are_moved_radially_onto_its_surface() {
     let x = v(0.05, 0.02, -0.04);
     let p = BeltPoint {
         segment: "UT".into(),
-        friction: BeltPointFriction::Locked,
+        friction: PointFriction::Locked,
+        friction_function: None,
         on_ellipsoid: true,
         location_m: x,
     };

@@ -24,32 +24,25 @@
 //!
 //! Evaluation never allocates; the only allocation is the table built once by [`ForceFunction::table`].
 
+use crate::spec::seat::Form;
 use crate::{Error, Result};
 
 const SRC: &str = "force function";
 
-/// An ATB function `y(x)`; see the module documentation for the forms and units.
+/// An ATB function `y(x)` in the engine: [`Form`] with six coefficients and a table of two boxed
+/// columns; see the module documentation for the forms and units. Build one with
+/// [`ForceFunction::constant`], [`ForceFunction::polynomial`] or [`ForceFunction::table`], which
+/// check that every value is finite, the validity range is not empty and a table has at least two
+/// points with `x` strictly ascending.
+pub type ForceFunction = Form<[f64; 6], XyTable>;
+
+/// A piecewise-linear table: at least two points, `x` strictly ascending.
 #[derive(Debug, Clone, PartialEq)]
-pub enum ForceFunction {
-    /// `y = value` for every `x` (unit of `y`).
-    Constant(f64),
-    /// `y = sum_k coeffs[k] x^k`, `k = 0..=5`, for `x` in `[x_min, x_max]`, held at the end values
-    /// outside. `coeffs[k]` has the unit of `y` per unit of `x` to the power `k`.
-    Polynomial {
-        /// `c0 .. c5` (constant term first).
-        coeffs: [f64; 6],
-        /// Lower end of the validity range (unit of `x`).
-        x_min: f64,
-        /// Upper end of the validity range (unit of `x`); beyond it the function is held.
-        x_max: f64,
-    },
-    /// Piecewise-linear table; `x` strictly ascending, at least two points.
-    Table {
-        /// Abscissae (unit of `x`), strictly ascending.
-        x: Box<[f64]>,
-        /// Ordinates (unit of `y`).
-        y: Box<[f64]>,
-    },
+pub struct XyTable {
+    /// Abscissae (unit of `x`), strictly ascending.
+    pub x: Box<[f64]>,
+    /// Ordinates (unit of `y`).
+    pub y: Box<[f64]>,
 }
 
 impl ForceFunction {
@@ -74,7 +67,7 @@ impl ForceFunction {
                 format!("validity range [{x_min}, {x_max}] is empty or not finite"),
             ));
         }
-        Ok(ForceFunction::Polynomial { coeffs, x_min, x_max })
+        Ok(ForceFunction::Polynomial { coefficients: coeffs, x_min, x_max })
     }
 
     /// A table of `(x, y)` points. Errors unless there are at least two points, every value is finite
@@ -103,10 +96,10 @@ impl ForceFunction {
                 ));
             }
         }
-        Ok(ForceFunction::Table {
+        Ok(ForceFunction::Table(XyTable {
             x: points.iter().map(|p| p.0).collect(),
             y: points.iter().map(|p| p.1).collect(),
-        })
+        }))
     }
 
     /// The same function with its abscissa expressed in `x_unit` and ordinate in `y_unit` converted to
@@ -123,17 +116,17 @@ impl ForceFunction {
         }
         Ok(match self {
             ForceFunction::Constant(v) => ForceFunction::Constant(v * y_unit),
-            ForceFunction::Polynomial { coeffs, x_min, x_max } => {
+            ForceFunction::Polynomial { coefficients: coeffs, x_min, x_max } => {
                 let mut c = *coeffs;
                 for (k, ck) in c.iter_mut().enumerate() {
                     *ck *= y_unit / x_unit.powi(k as i32);
                 }
-                ForceFunction::Polynomial { coeffs: c, x_min: x_min * x_unit, x_max: x_max * x_unit }
+                ForceFunction::Polynomial { coefficients: c, x_min: x_min * x_unit, x_max: x_max * x_unit }
             }
-            ForceFunction::Table { x, y } => ForceFunction::Table {
+            ForceFunction::Table(XyTable { x, y }) => ForceFunction::Table(XyTable {
                 x: x.iter().map(|v| v * x_unit).collect(),
                 y: y.iter().map(|v| v * y_unit).collect(),
-            },
+            }),
         })
     }
 
@@ -143,7 +136,7 @@ impl ForceFunction {
         match self {
             ForceFunction::Constant(_) => f64::INFINITY,
             ForceFunction::Polynomial { x_max, .. } => *x_max,
-            ForceFunction::Table { x, .. } => x[x.len() - 1],
+            ForceFunction::Table(XyTable { x, .. }) => x[x.len() - 1],
         }
     }
 
@@ -152,10 +145,10 @@ impl ForceFunction {
     pub fn value_bounds(&self) -> (f64, f64) {
         match self {
             ForceFunction::Constant(v) => (*v, *v),
-            ForceFunction::Table { y, .. } => {
+            ForceFunction::Table(XyTable { y, .. }) => {
                 y.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v)))
             }
-            ForceFunction::Polynomial { coeffs, x_min, x_max } => {
+            ForceFunction::Polynomial { coefficients: coeffs, x_min, x_max } => {
                 // Dense sampling is enough for a degree-5 polynomial used as a validity check.
                 let n = 512;
                 (0..=n).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), i| {
@@ -172,8 +165,8 @@ impl ForceFunction {
     pub fn eval(&self, x: f64) -> f64 {
         match self {
             ForceFunction::Constant(v) => *v,
-            ForceFunction::Polynomial { coeffs, x_min, x_max } => poly(coeffs, x.clamp(*x_min, *x_max)),
-            ForceFunction::Table { x: xs, y: ys } => {
+            ForceFunction::Polynomial { coefficients: coeffs, x_min, x_max } => poly(coeffs, x.clamp(*x_min, *x_max)),
+            ForceFunction::Table(XyTable { x: xs, y: ys }) => {
                 let n = xs.len();
                 if x <= xs[0] {
                     return ys[0];
@@ -197,7 +190,7 @@ impl ForceFunction {
             return 0.0;
         }
         match self {
-            ForceFunction::Table { x, y } if d < x[0] => y[0] * d / x[0],
+            ForceFunction::Table(XyTable { x, y }) if d < x[0] => y[0] * d / x[0],
             _ => self.eval(d),
         }
     }
@@ -210,14 +203,14 @@ impl ForceFunction {
         }
         match self {
             ForceFunction::Constant(_) => 0.0,
-            ForceFunction::Polynomial { coeffs, x_min, x_max } => {
+            ForceFunction::Polynomial { coefficients: coeffs, x_min, x_max } => {
                 if d <= x_min.max(0.0) || d > *x_max {
                     0.0
                 } else {
                     (1..6).rev().fold(0.0, |acc, k| acc * d + k as f64 * coeffs[k])
                 }
             }
-            ForceFunction::Table { x, y } => {
+            ForceFunction::Table(XyTable { x, y }) => {
                 let n = x.len();
                 if d <= x[0] {
                     y[0] / x[0]
@@ -241,7 +234,7 @@ impl ForceFunction {
         }
         match self {
             ForceFunction::Constant(v) => v * d,
-            ForceFunction::Polynomial { coeffs, x_min, x_max } => {
+            ForceFunction::Polynomial { coefficients: coeffs, x_min, x_max } => {
                 let lo = x_min.max(0.0);
                 let below = poly(coeffs, lo) * d.min(lo);
                 let hi = d.min(*x_max);
@@ -250,7 +243,7 @@ impl ForceFunction {
                 let above = if d > *x_max { poly(coeffs, *x_max) * (d - x_max) } else { 0.0 };
                 below + inside + above
             }
-            ForceFunction::Table { x, y } => {
+            ForceFunction::Table(XyTable { x, y }) => {
                 let n = x.len();
                 if d <= x[0] {
                     return 0.5 * y[0] * d * d / x[0];

@@ -2,6 +2,8 @@
 
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
+use crate::forces::belt::PointFriction;
+use crate::forces::function::ForceFunction;
 use crate::model::pulse::Pulse;
 use crate::spec::choice::JointKind;
 use crate::spec::choice::PlaneOwner;
@@ -304,38 +306,6 @@ pub enum Quantity {
     Dimensionless,
 }
 
-/// The shape of a function, in SI.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Form {
-    /// Constant.
-    Constant(f64),
-    /// `sum a_k x^k` for `x_min <= x <= x_max`, held at the end values beyond.
-    Polynomial {
-        /// a0.. in SI.
-        coefficients: Vec<f64>,
-        /// Lower end of validity.
-        x_min: f64,
-        /// Upper end of validity.
-        x_max: f64,
-    },
-    /// Points with strictly increasing x, linear between, held at the end values beyond.
-    Table(Vec<(f64, f64)>),
-}
-
-impl Form {
-    /// Value at `x` (SI).
-    pub fn eval(&self, x: f64) -> f64 {
-        match self {
-            Form::Constant(c) => *c,
-            Form::Polynomial { coefficients, x_min, x_max } => {
-                let x = x.clamp(*x_min, *x_max);
-                coefficients.iter().rev().fold(0.0, |acc, a| acc * x + a)
-            }
-            Form::Table(points) => crate::numerics::interp::interpolate(points, x),
-        }
-    }
-}
-
 /// A function of one variable (ATB E cards), in SI.
 #[derive(Debug, Clone)]
 pub struct Function {
@@ -347,8 +317,8 @@ pub struct Function {
     pub x: Quantity,
     /// What the value is.
     pub y: Quantity,
-    /// Shape.
-    pub form: Form,
+    /// Shape, in SI (the units `x` and `y` name).
+    pub form: ForceFunction,
     /// E.2 D4 verbatim (across-belt friction coefficient for belt-friction functions).
     pub d4: f64,
 }
@@ -449,8 +419,12 @@ pub struct Belt {
 pub struct BeltPoint {
     /// Segment the point is on (the seat's name for anchors).
     pub segment: String,
-    /// How belt material passes the point.
-    pub friction: BeltPointFriction,
+    /// How belt material passes the point (the along-belt coefficient from the friction function's
+    /// E.2 D4).
+    pub friction: PointFriction,
+    /// Index into [`Seat::functions`] of the friction function the coefficient came from; `None` for a
+    /// locked point.
+    pub friction_function: Option<usize>,
     /// Whether `location_m` is to be projected onto the segment's own contact ellipsoid.
     pub on_ellipsoid: bool,
     /// Location, segment frame (seat frame for the seat) \[m\]: relative to the segment C.G., or to its
@@ -472,21 +446,6 @@ impl BeltPoint {
         let r = local.component_div(&ellipsoid.semi_axes_m).norm();
         (r > 0.0 && r.is_finite()).then(|| ellipsoid.centre_m + self.location_m / r)
     }
-}
-
-/// How belt material passes a belt point.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum BeltPointFriction {
-    /// No material passes (ATB friction function 0; always at the belt ends).
-    Locked,
-    /// Coulomb stick/slip along the belt, coefficient `mu_along` [-] `>= 0` from the function's E.2
-    /// D4; `function` indexes [`Seat::functions`].
-    Coulomb {
-        /// Index of the friction function.
-        function: usize,
-        /// Along-belt friction coefficient [-].
-        mu_along: f64,
-    },
 }
 
 /// An occupant in a seat: the ATB ejection configuration (the occupant's segments + the seat as one more

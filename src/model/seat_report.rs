@@ -149,7 +149,7 @@ pub fn seat_report(seat: &Seat, src: &str) -> SeatReport {
                 }
             }
             for p in &b.points {
-                if let crate::model::body::BeltPointFriction::Coulomb { function, .. } = p.friction {
+                if let Some(function) = p.friction_function {
                     if !used[function].iter().any(|u| u == &format!("belt {} point friction", b.name)) {
                         used[function].push(format!("belt {} point friction", b.name));
                     }

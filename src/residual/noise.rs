@@ -29,23 +29,28 @@ use crate::lumped::model::LumpedModel;
 use crate::lumped::model::Phases;
 use crate::{Error, Result};
 
-/// How the model propagates seat-channel noise (the `H` of `int int n_s - H n_s`).
+/// How the model propagates seat-channel noise (the `H` of `int int n_s - H n_s`): the baseline
+/// oscillator's first (pre-bottoming) phase, time-invariant, unless a trajectory is given.
 #[derive(Debug, Clone)]
-pub enum SeatResponse {
-    /// The baseline oscillator's first (pre-bottoming) phase, time-invariant.
-    FirstPhase(Oscillator),
-    /// The declared model linearised along its trajectory: the phase (k1 or k2, and its damping) at
-    /// each time from the compression `x = -cg_disp` of the model response on the full-rate times
-    /// `t`, with the velocity jump `-(c_new - c_old) dx` of a damping step at `Dbot` when the phase
-    /// switches (the tangent of a trajectory crossing a discontinuous damping force).
-    Trajectory {
-        /// The declared model (its phases).
-        model: LumpedModel,
-        /// Full-rate times \[s\].
-        t: Vec<f64>,
-        /// Model compression at `t` \[m\].
-        x: Vec<f64>,
-    },
+pub struct SeatResponse {
+    /// The baseline oscillator's first phase: the response when `trajectory` is `None`.
+    pub first_phase: Oscillator,
+    /// The declared model linearised along its trajectory, when given.
+    pub trajectory: Option<Trajectory>,
+}
+
+/// The declared model linearised along its trajectory: the phase (k1 or k2, and its damping) at
+/// each time from the compression `x = -cg_disp` of the model response on the full-rate times
+/// `t`, with the velocity jump `-(c_new - c_old) dx` of a damping step at `Dbot` when the phase
+/// switches (the tangent of a trajectory crossing a discontinuous damping force).
+#[derive(Debug, Clone)]
+pub struct Trajectory {
+    /// The declared model (its phases).
+    pub model: LumpedModel,
+    /// Full-rate times \[s\].
+    pub t: Vec<f64>,
+    /// Model compression at `t` \[m\].
+    pub x: Vec<f64>,
 }
 
 impl SeatResponse {
@@ -54,8 +59,9 @@ impl SeatResponse {
     fn impulse(&self, tg: &[f64], du: f64, nq: usize, off: f64) -> DMatrix<f64> {
         let m = tg.len();
         let mut g = DMatrix::zeros(m, nq);
-        match self {
-            SeatResponse::FirstPhase(osc) => {
+        match &self.trajectory {
+            None => {
+                let osc = &self.first_phase;
                 for j in 0..m {
                     for l in 0..nq {
                         let u = (l as f64 + off) * du;
@@ -66,7 +72,7 @@ impl SeatResponse {
                     }
                 }
             }
-            SeatResponse::Trajectory { model, t, x } => {
+            Some(Trajectory { model, t, x }) => {
                 let ph = Phases::of(model);
                 let p2 = ph.p2.map(|(o, _)| o).unwrap_or(ph.p1);
                 let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
@@ -278,7 +284,7 @@ impl NoiseParams {
 /// velocity times `(t - t_c)+`. The model (exact solver) has no such error, so it enters the residual.
 /// Only the trajectory kernel knows the crossings.
 fn sampling_kicks(seat: &SeatResponse, dt: f64) -> Vec<(f64, f64)> {
-    let SeatResponse::Trajectory { model, t, x } = seat else { return vec![] };
+    let Some(Trajectory { model, t, x }) = &seat.trajectory else { return vec![] };
     let ph = Phases::of(model);
     let Some((o2, _)) = ph.p2 else { return vec![] };
     let dc = o2.c - ph.p1.c;
@@ -356,12 +362,13 @@ impl Whitener {
         if np.n_pretrigger > 0 {
             let n = np.n_pretrigger as f64;
             let co: Vec<f64> = tg.iter().map(|t| t * t / 2.0).collect();
-            let cs: Vec<f64> = match seat {
-                SeatResponse::FirstPhase(osc) => {
+            let cs: Vec<f64> = match &seat.trajectory {
+                None => {
+                    let osc = &seat.first_phase;
                     tg.iter().map(|&t| t * t / 2.0 - (1.0 - osc.transition(t).e[0][0]) / osc.w2).collect()
                 }
                 // step response = quadrature of the impulse response over the lattice
-                SeatResponse::Trajectory { .. } => (0..m).map(|j| gs.row(j).sum() * sq).collect(),
+                Some(_) => (0..m).map(|j| gs.row(j).sum() * sq).collect(),
             };
             let (vo, vs) = (np.sigma_occ_mps2.powi(2) / n, np.sigma_seat_mps2.powi(2) / n);
             for j in 0..m {

@@ -124,24 +124,31 @@ pub enum UnitSpec {
     Dimensionless,
 }
 
-/// The shape of a function (ATB card E.2 D1: 0 constant, > 0 polynomial, < 0 table).
+/// The shape of a function of one variable (ATB card E.2 D1: 0 constant, > 0 polynomial, < 0
+/// table). One enum for both stages: the seat file's [`FormSpec`] (the file's units, as written) and
+/// the engine's [`ForceFunction`](crate::forces::function::ForceFunction) (SI, validated); they differ
+/// only in how the coefficients `C` and the table `T` are stored.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub enum FormSpec {
-    /// Constant (E.2 D1 = 0, value D2).
+pub enum Form<C, T> {
+    /// Constant (E.2 D1 = 0, value D2), in the unit of `y`.
     Constant(f64),
-    /// Polynomial a0 + a1 x + ... (E.3), valid for `x_min < x < x_max` (E.2 D0, D1), held beyond.
+    /// Polynomial `a0 + a1 x + ...` (E.3), valid for `x_min <= x <= x_max` (E.2 D0, D1), held at the
+    /// end values beyond. `a_k` has the unit of `y` per unit of `x` to the power `k`.
     Polynomial {
-        /// a0..a5.
-        coefficients: Vec<f64>,
-        /// Lower end of validity (E.2 D0).
+        /// `a0 .. a5`, constant term first.
+        coefficients: C,
+        /// Lower end of validity (E.2 D0), unit of `x`.
         x_min: f64,
-        /// Upper end of validity (E.2 D1).
+        /// Upper end of validity (E.2 D1), unit of `x`.
         x_max: f64,
     },
-    /// Table of (x, y) points (E.4), linear between points, held beyond the ends.
-    Table(Vec<(f64, f64)>),
+    /// Table of (x, y) points (E.4), x strictly ascending, linear between points, held beyond the ends.
+    Table(T),
 }
+
+/// A function's shape as a seat file writes it: 1 to 6 coefficients, `(x, y)` points.
+pub type FormSpec = Form<Vec<f64>, Vec<(f64, f64)>>;
 
 /// A function of one variable (ATB cards E.1-E.4).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

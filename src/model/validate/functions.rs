@@ -4,7 +4,8 @@
 use std::collections::HashMap;
 
 use super::ctx::Ctx;
-use crate::model::body::{ContactLaw, Form, Function, Quantity};
+use crate::forces::function::ForceFunction;
+use crate::model::body::{ContactLaw, Function, Quantity};
 use crate::spec::seat::{FormSpec, FunctionSpec, LawSpec, UnitSpec};
 use crate::units::{INCH, LBF};
 use crate::Result;
@@ -29,7 +30,7 @@ pub(super) fn function(ctx: &Ctx, i: usize, f: &FunctionSpec) -> Result<Function
     let form = match &f.form {
         FormSpec::Constant(c) => {
             ctx.finite(&path, &[*c])?;
-            Form::Constant(c * sy)
+            ForceFunction::constant(c * sy).map_err(|e| ctx.err(&path, e.to_string()))?
         }
         FormSpec::Polynomial { coefficients, x_min, x_max } => {
             ctx.finite(&path, coefficients)?;
@@ -40,13 +41,15 @@ pub(super) fn function(ctx: &Ctx, i: usize, f: &FunctionSpec) -> Result<Function
             if x_min >= x_max {
                 return Err(ctx.err(&path, format!("x_min {x_min} must be < x_max {x_max}")));
             }
-            let coefficients =
-                coefficients.iter().enumerate().map(|(k, a)| a * sy / sx.powi(k as i32)).collect();
-            Form::Polynomial { coefficients, x_min: x_min * sx, x_max: x_max * sx }
+            let mut c = [0.0; 6];
+            for (k, a) in coefficients.iter().enumerate() {
+                c[k] = a * sy / sx.powi(k as i32);
+            }
+            ForceFunction::polynomial(c, x_min * sx, x_max * sx).map_err(|e| ctx.err(&path, e.to_string()))?
         }
         FormSpec::Table(points) => {
-            if points.is_empty() {
-                return Err(ctx.err(&path, "table has no points"));
+            if points.len() < 2 {
+                return Err(ctx.err(&path, format!("a table needs at least 2 points, got {}", points.len())));
             }
             for (k, w) in points.windows(2).enumerate() {
                 if w[1].0 <= w[0].0 {
@@ -57,7 +60,8 @@ pub(super) fn function(ctx: &Ctx, i: usize, f: &FunctionSpec) -> Result<Function
                 }
             }
             ctx.finite(&path, &points.iter().flat_map(|p| [p.0, p.1]).collect::<Vec<_>>())?;
-            Form::Table(points.iter().map(|(a, b)| (a * sx, b * sy)).collect())
+            let si: Vec<(f64, f64)> = points.iter().map(|(a, b)| (a * sx, b * sy)).collect();
+            ForceFunction::table(&si).map_err(|e| ctx.err(&path, e.to_string()))?
         }
     };
     ctx.finite(format!("functions[{i}].d4"), &[f.d4])?;

@@ -3,7 +3,8 @@
 use super::ctx::{vec3, Ctx};
 use super::functions::Funcs;
 use super::seat::seat_segment;
-use crate::model::body::{Belt, BeltPoint, BeltPointFriction, Function, Harness};
+use crate::forces::belt::PointFriction;
+use crate::model::body::{Belt, BeltPoint, Function, Harness};
 use crate::spec::seat::{BeltPointFrictionSpec, BeltSurfaceSpec, HarnessSpec};
 use crate::units::INCH;
 use crate::Result;
@@ -38,8 +39,8 @@ pub(super) fn harness(
             let pp = format!("{path}points[{k}].");
             let loc = ctx.pick(&pp, ("location_in", p.location_in), INCH, ("location_m", p.location_m))?;
             let end = k == 0 || k + 1 == belt.points.len();
-            let friction = match p.friction {
-                BeltPointFrictionSpec::Locked => BeltPointFriction::Locked,
+            let (friction, friction_function) = match p.friction {
+                BeltPointFrictionSpec::Locked => (PointFriction::Locked, None),
                 BeltPointFrictionSpec::Function(id) if end => {
                     return Err(ctx.err(format!("{pp}friction"), format!("a belt end is always locked (no belt material passes an anchor or buckle end); write `Locked`, not `Function({id})`")));
                 }
@@ -52,7 +53,7 @@ pub(super) fn harness(
                             format!("friction function {id}: its along-belt coefficient (E.2 D4, `d4`) is {mu_along}; it must be finite and >= 0"),
                         ));
                     }
-                    BeltPointFriction::Coulomb { function, mu_along }
+                    (PointFriction::Coulomb { mu: mu_along }, Some(function))
                 }
             };
             let segment = seat_segment(ctx, &format!("{pp}segment"), &p.segment, seat)?;
@@ -62,7 +63,7 @@ pub(super) fn harness(
                     ctx.err(format!("{pp}surface"), "a point on the seat is a bare anchor: write `Point`")
                 );
             }
-            points.push(BeltPoint { segment, friction, on_ellipsoid, location_m: vec3(loc.si) });
+            points.push(BeltPoint { segment, friction, friction_function, on_ellipsoid, location_m: vec3(loc.si) });
         }
         belts.push(Belt {
             name: belt.name.clone(),

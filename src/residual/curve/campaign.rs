@@ -11,7 +11,7 @@ use crate::lumped::model::Phases;
 use crate::lumped::model::{DampingMode, LumpedModel, Spring};
 use crate::residual::augmented::{AugmentedModel, PhysParams};
 use crate::residual::effects::Effect;
-use crate::residual::noise::{NoiseParams, SeatResponse, Whitener};
+use crate::residual::noise::{NoiseParams, SeatResponse, Trajectory, Whitener};
 use crate::residual::select::layout::{BlockOwner, ParamLayout};
 use crate::{Error, Result};
 
@@ -122,16 +122,14 @@ impl Prepared {
     /// midpoint quadrature of the continuous kernels at half the grid spacing).
     pub fn set_whitener(&mut self, model: &AugmentedModel, kernel: SeatKernel, discrete: bool) -> Result<()> {
         let tg: Vec<f64> = self.grid.iter().map(|&i| self.t[i]).collect();
-        let seat = match kernel {
-            SeatKernel::FirstPhase => {
-                let ph = Phases::of(&model.base);
-                SeatResponse::FirstPhase(ph.p1)
-            }
+        let trajectory = match kernel {
+            SeatKernel::FirstPhase => None,
             SeatKernel::Trajectory => {
                 let x = model.simulate(&self.t, &self.a).cg_disp_m.iter().map(|d| -d).collect();
-                SeatResponse::Trajectory { model: model.effective_base(), t: self.t.clone(), x }
+                Some(Trajectory { model: model.effective_base(), t: self.t.clone(), x })
             }
         };
+        let seat = SeatResponse { first_phase: Phases::of(&model.base).p1, trajectory };
         self.w = Some(Whitener::build(&self.noise, &tg, &seat, discrete)?);
         Ok(())
     }

@@ -4,11 +4,10 @@
 use nalgebra::Matrix3;
 
 use super::laws::seat_function;
-use crate::forces::belt::{BeltLaw, BeltSurface, PointFriction};
+use crate::forces::belt::{BeltLaw, BeltSurface};
 use crate::forces::contact::ForceLaw;
 use crate::forces::function::ForceFunction;
 use crate::model::assembly::desc::{BeltDesc, BeltPointDesc, SeatAnchor};
-use crate::model::body::BeltPointFriction;
 use crate::model::body::{Occupant, Posture, Seat};
 use crate::spec::scenario::ScenarioSpec;
 use crate::{Error, Result};
@@ -62,14 +61,7 @@ pub(super) fn harness(
                     xs.push(pos[si] + posture.orientations[si] * x);
                 }
             }
-            let friction = b
-                .points
-                .iter()
-                .map(|p| match p.friction {
-                    BeltPointFriction::Locked => PointFriction::Locked,
-                    BeltPointFriction::Coulomb { mu_along, .. } => PointFriction::Coulomb { mu: mu_along },
-                })
-                .collect();
+            let friction = b.points.iter().map(|p| p.friction).collect();
             let f = |i: usize| seat_function(seat, &spec.seat, i, 1.0);
             let stretch = seat_function(seat, &spec.seat, b.force_strain, spec.belt_stiffness_scale)?;
             let spans = BeltLaw::span_lengths(&xs);

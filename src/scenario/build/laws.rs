@@ -4,31 +4,14 @@
 use crate::forces::contact::{ForceLaw, Friction};
 use crate::forces::function::ForceFunction;
 use crate::forces::joint::AngularSpring;
-use crate::model::body::{ContactLaw as BodyLaw, Form, Function, JointSpring as BodySpring, Seat};
+use crate::model::body::{ContactLaw as BodyLaw, Function, JointSpring as BodySpring, Seat};
 use crate::{Error, Result};
 
 fn force_function(f: &Function, y_scale: f64) -> Result<ForceFunction> {
-    let ff = match &f.form {
-        Form::Constant(c) => ForceFunction::constant(*c)?,
-        Form::Polynomial { coefficients, x_min, x_max } => {
-            if coefficients.len() > 6 {
-                // the caller names the seat and the function
-                return Err(Error::invalid(
-                    "force function",
-                    "coefficients",
-                    format!("degree {} polynomial: degree > 5 is not supported", coefficients.len() - 1),
-                ));
-            }
-            let mut c = [0.0; 6];
-            c[..coefficients.len()].copy_from_slice(coefficients);
-            ForceFunction::polynomial(c, *x_min, *x_max)?
-        }
-        Form::Table(points) => ForceFunction::table(points)?,
-    };
     if y_scale == 1.0 {
-        Ok(ff)
+        Ok(f.form.clone())
     } else {
-        ff.rescaled(1.0, y_scale)
+        f.form.rescaled(1.0, y_scale)
     }
 }
 
