@@ -2,7 +2,8 @@
 
 use egress::model::body::EjectionConfig;
 use egress::forces::belt::PointFriction;
-use egress::model::body::{ContactLaw, Quantity};
+use egress::model::body::Quantity;
+use egress::spec::seat::ContactLaw;
 use egress::model::load::{
     builtin_occupant, builtin_seat, load_occupant, load_occupant_str, load_seat_str, BUILTIN_OCCUPANTS,
     BUILTIN_SEATS,

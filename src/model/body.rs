@@ -7,6 +7,7 @@ use crate::forces::function::ForceFunction;
 use crate::model::pulse::Pulse;
 use crate::spec::choice::JointKind;
 use crate::spec::choice::PlaneOwner;
+use crate::spec::seat::ContactLaw;
 use crate::{Error, Result};
 
 /// A validated occupant: segments, joints forming a tree rooted at `LT`, initial posture.
@@ -323,33 +324,6 @@ pub struct Function {
     pub d4: f64,
 }
 
-/// A contact force law; the `usize` values index [`Seat::functions`].
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum ContactLaw {
-    /// F1(D) on loading (+ inertial spike), unloading by R, permanent set by G.
-    Classic {
-        /// Force-deflection.
-        force: usize,
-        /// Inertial spike.
-        spike: Option<usize>,
-        /// R factor.
-        r: Option<usize>,
-        /// G factor.
-        g: Option<usize>,
-    },
-    /// F1(D) + F2(D) F3(D') + F4(D').
-    RateDependent {
-        /// F1(D).
-        f1: usize,
-        /// F2(D).
-        f2: usize,
-        /// F3(D').
-        f3: usize,
-        /// F4(D').
-        f4: Option<usize>,
-    },
-}
-
 /// A plane-segment contact.
 #[derive(Debug, Clone)]
 pub struct PlaneContact {
@@ -360,7 +334,7 @@ pub struct PlaneContact {
     /// Index into [`Seat::extra_ellipsoids`]; `None` = the segment's own ellipsoid.
     pub ellipsoid: Option<usize>,
     /// Force law.
-    pub law: ContactLaw,
+    pub law: ContactLaw<usize>,
     /// Friction function index.
     pub friction: Option<usize>,
     /// ATB edge-test option, verbatim.
@@ -379,7 +353,7 @@ pub struct SegmentContact {
     /// Extra ellipsoid of B (index), `None` = its own.
     pub ellipsoid_b: Option<usize>,
     /// Force law.
-    pub law: ContactLaw,
+    pub law: ContactLaw<usize>,
     /// Friction function index.
     pub friction: Option<usize>,
 }

@@ -7,7 +7,8 @@ use std::collections::BTreeSet;
 
 use serde::Serialize;
 
-use crate::model::body::{ContactLaw, Seat};
+use crate::model::body::Seat;
+use crate::spec::seat::ContactLaw;
 use crate::model::role::plane_roles;
 use crate::model::seat_params::seat_geometry;
 use crate::spec::choice::PlaneOwner;
@@ -84,7 +85,7 @@ pub struct SeatReport {
 }
 
 /// The law's functions as `(slot, index)`.
-fn law_functions(l: &ContactLaw) -> Vec<(&'static str, usize)> {
+fn law_functions(l: &ContactLaw<usize>) -> Vec<(&'static str, usize)> {
     let mut v = Vec::new();
     match l {
         ContactLaw::Classic { force, spike, r, g } => {

@@ -169,33 +169,38 @@ pub struct FunctionSpec {
     pub d4: f64,
 }
 
-/// How a contact's force is computed from its functions.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// How a contact's force is computed from its functions. One enum for both stages: the seat file's
+/// [`LawSpec`] names functions by deck number (`F = u32`), the model's `ContactLaw<usize>` by index
+/// into [`crate::model::body::Seat::functions`].
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub enum LawSpec {
+pub enum ContactLaw<F> {
     /// ATB classic loading/unloading (F2-F4 numbers >= 0): F1(D) [+ spike], unloading by R, permanent set by G.
     Classic {
         /// Force-deflection function.
-        force: u32,
+        force: F,
         /// Inertial spike function.
-        spike: Option<u32>,
+        spike: Option<F>,
         /// R (energy-return) function.
-        r: Option<u32>,
+        r: Option<F>,
         /// G (permanent-set) function.
-        g: Option<u32>,
+        g: Option<F>,
     },
     /// ATB rate-dependent form (negative F2-F4 numbers): F1(D) + F2(D) F3(D') + F4(D').
     RateDependent {
         /// F1(D).
-        f1: u32,
+        f1: F,
         /// F2(D).
-        f2: u32,
+        f2: F,
         /// F3(D').
-        f3: u32,
+        f3: F,
         /// F4(D').
-        f4: Option<u32>,
+        f4: Option<F>,
     },
 }
+
+/// A contact law as a seat file writes it: functions by deck number.
+pub type LawSpec = ContactLaw<u32>;
 
 /// A plane-segment contact (ATB card F.1.B).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

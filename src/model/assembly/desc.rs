@@ -180,14 +180,18 @@ pub struct EllipsoidContactDesc {
     pub friction: Friction,
 }
 
-/// A belt point as written: on the seat (by anchor name) or on a body.
-#[derive(Debug, Clone, PartialEq)]
-pub enum BeltPointDesc {
-    /// A seat anchor, by name.
-    Seat(String),
-    /// A point fixed in a body: body name and point in the body frame \[m\].
-    Body(String, Vector3<f64>),
+/// Something fixed in the seat or in a body: one enum for belt points and wind blockers, named
+/// ([`BeltPointDesc`], [`WindBlockerDesc`]) or resolved to indices ([`ResolvedBeltPoint`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Attachment<S, B, X> {
+    /// Fixed in the seat: `S` says where.
+    Seat(S),
+    /// Fixed in a body: the body `B` (its name or index) and where in it, `X`.
+    Body(B, X),
 }
+
+/// A belt point as written: a seat anchor by name, or a body by name and a point in its body frame \[m\].
+pub type BeltPointDesc = Attachment<String, String, Vector3<f64>>;
 
 /// A harness belt: an ordered polyline of points and its law.
 #[derive(Debug, Clone, PartialEq)]
@@ -251,14 +255,10 @@ pub enum WindPressureDesc {
     },
 }
 
-/// An ellipsoid that shades a wind allocation.
-#[derive(Debug, Clone, PartialEq)]
-pub enum WindBlockerDesc {
-    /// A body's contact ellipsoid: body name and index into its `ellipsoids`.
-    Body(String, usize),
-    /// An ellipsoid fixed in the seat, in the seat frame (its `centre` from the seat-frame origin).
-    Seat(ContactEllipsoid),
-}
+/// An ellipsoid that shades a wind allocation: one fixed in the seat, in the seat frame (its `centre`
+/// from the seat-frame origin), or a body's contact ellipsoid by body name and index into its
+/// `ellipsoids`.
+pub type WindBlockerDesc = Attachment<ContactEllipsoid, String, usize>;
 
 /// Wind on one body ellipsoid (ATB card F.7.b).
 ///

@@ -39,14 +39,9 @@ pub struct ResolvedJoint {
     pub frame_in_child: UnitQuaternion<f64>,
 }
 
-/// A resolved belt point.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ResolvedBeltPoint {
-    /// Fixed in the seat, seat frame \[m\].
-    Seat(Vector3<f64>),
-    /// Fixed in body `.0`, body frame \[m\].
-    Body(usize, Vector3<f64>),
-}
+/// A resolved belt point: fixed in the seat (seat frame \[m\]) or in a body (its index, and the
+/// point in its body frame \[m\]).
+pub type ResolvedBeltPoint = desc::Attachment<Vector3<f64>, usize, Vector3<f64>>;
 
 /// The validated assembly: the description plus resolved indices.
 #[derive(Debug, Clone, PartialEq)]

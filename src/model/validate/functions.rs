@@ -5,8 +5,8 @@ use std::collections::HashMap;
 
 use super::ctx::Ctx;
 use crate::forces::function::ForceFunction;
-use crate::model::body::{ContactLaw, Function, Quantity};
-use crate::spec::seat::{FormSpec, FunctionSpec, LawSpec, UnitSpec};
+use crate::model::body::{Function, Quantity};
+use crate::spec::seat::{ContactLaw, FormSpec, FunctionSpec, LawSpec, UnitSpec};
 use crate::units::{INCH, LBF};
 use crate::Result;
 
@@ -81,7 +81,7 @@ impl Funcs<'_> {
     pub(super) fn opt(&self, field: &str, id: Option<u32>) -> Result<Option<usize>> {
         id.map(|id| self.get(field, id)).transpose()
     }
-    pub(super) fn law(&self, path: &str, l: &LawSpec) -> Result<ContactLaw> {
+    pub(super) fn law(&self, path: &str, l: &LawSpec) -> Result<ContactLaw<usize>> {
         let f = |name: &str| format!("{path}law.{name}");
         Ok(match l {
             LawSpec::Classic { force, spike, r, g } => ContactLaw::Classic {

@@ -4,7 +4,8 @@
 use crate::forces::contact::{ForceLaw, Friction};
 use crate::forces::function::ForceFunction;
 use crate::forces::joint::AngularSpring;
-use crate::model::body::{ContactLaw as BodyLaw, Function, JointSpring as BodySpring, Seat};
+use crate::model::body::{Function, JointSpring as BodySpring, Seat};
+use crate::spec::seat::ContactLaw;
 use crate::{Error, Result};
 
 fn force_function(f: &Function, y_scale: f64) -> Result<ForceFunction> {
@@ -23,16 +24,16 @@ pub(super) fn seat_function(seat: &Seat, seat_src: &str, i: usize, y_scale: f64)
         .map_err(|e| Error::invalid(seat_src, format!("functions: id {} `{}`", f.id, f.name), e.to_string()))
 }
 
-pub(super) fn law(seat: &Seat, seat_src: &str, l: &BodyLaw, scale: f64) -> Result<ForceLaw> {
+pub(super) fn law(seat: &Seat, seat_src: &str, l: &ContactLaw<usize>, scale: f64) -> Result<ForceLaw> {
     let f = |i: usize, s: f64| seat_function(seat, seat_src, i, s);
     match l {
-        BodyLaw::Classic { force, spike, r, g } => ForceLaw::hysteretic_fn(
+        ContactLaw::Classic { force, spike, r, g } => ForceLaw::hysteretic_fn(
             f(*force, scale)?,
             spike.map(|i| f(i, scale)).transpose()?,
             r.map(|i| f(i, 1.0)).transpose()?.unwrap_or(ForceFunction::constant(1.0)?),
             g.map(|i| f(i, 1.0)).transpose()?.unwrap_or(ForceFunction::constant(0.0)?),
         ),
-        BodyLaw::RateDependent { f1, f2, f3, f4 } => ForceLaw::rate_dependent(
+        ContactLaw::RateDependent { f1, f2, f3, f4 } => ForceLaw::rate_dependent(
             f(*f1, scale)?,
             Some(f(*f2, scale)?),
             Some(f(*f3, 1.0)?),
