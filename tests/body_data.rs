@@ -8,7 +8,7 @@ use egress::model::load::{
     builtin_occupant, builtin_seat, load_occupant, load_occupant_str, load_seat_str, BUILTIN_OCCUPANTS,
     BUILTIN_SEATS,
 };
-use egress::model::pulse::Pulse;
+use egress::spec::pulse::Pulse;
 use egress::spec::choice::JointKind;
 use egress::spec::choice::PlaneOwner;
 use egress::units::{DEG, FOOT, G, INCH, LBF, LBF_IN, LB_MASS};

@@ -892,7 +892,7 @@ fn points_welded_to_the_turning_aces2_seat_keep_their_seat_frame_cg() {
     // The ACES II deck's seat motion (inertial thrust, body-axes angular accelerations): 16 points
     // welded to the seat, moved by the seat pose at t, keep their mass-weighted seat-frame C.G.;
     // the seat's velocity and angular velocity agree with central differences of its pose.
-    use egress::model::pulse::Pulse;
+    use egress::spec::pulse::Pulse;
     let seat = egress::model::load::builtin_seat("aces2").unwrap();
     let Pulse::Table(tp) = &seat.pulse else { panic!("aces2 has a table pulse") };
     let m = SeatMotion::in_frame(
@@ -933,7 +933,7 @@ fn points_welded_to_the_turning_aces2_seat_keep_their_seat_frame_cg() {
 fn aces2_seat_trajectory_matches_atbs_run_of_the_deck() {
     // ATB V.3's run of ejection.lin (reference dump of segment 16, the seat, read and checked in
     // validation/atb/): seat C.G. in the ground frame [m] and attitude (yaw, pitch, roll) [deg].
-    use egress::model::pulse::Pulse;
+    use egress::spec::pulse::Pulse;
     let seat = egress::model::load::builtin_seat("aces2").unwrap();
     let Pulse::Table(tp) = &seat.pulse else { panic!("aces2 has a table pulse") };
     let r0 = UnitQuaternion::from_rotation_matrix(&seat.initial_pose.orientation);

@@ -4,9 +4,10 @@ use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
 use crate::forces::belt::PointFriction;
 use crate::forces::function::ForceFunction;
-use crate::model::pulse::Pulse;
+use crate::model::pulse::{ParametricPulse, TablePulse};
 use crate::spec::choice::JointKind;
 use crate::spec::choice::PlaneOwner;
+use crate::spec::pulse::Pulse;
 use crate::spec::seat::ContactLaw;
 use crate::{Error, Result};
 
@@ -216,7 +217,7 @@ pub struct Seat {
     /// Harness, if any.
     pub harness: Option<Harness>,
     /// Prescribed seat acceleration.
-    pub pulse: Pulse,
+    pub pulse: Pulse<TablePulse, ParametricPulse>,
     /// Windblast, if any.
     pub wind: Option<Wind>,
 }

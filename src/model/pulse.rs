@@ -5,15 +5,6 @@ use nalgebra::Vector3;
 use crate::numerics::interp::{interpolate, interpolate_vec3, quadratic_pairs};
 use crate::spec::pulse::TableInterpolationSpec;
 
-/// Prescribed seat acceleration.
-#[derive(Debug, Clone)]
-pub enum Pulse {
-    /// A table, linear interpolation.
-    Table(TablePulse),
-    /// A parametric catapult + rocket pulse along the ground frame's vertical.
-    Parametric(ParametricPulse),
-}
-
 /// A tabulated seat acceleration (ATB card C).
 ///
 /// Default frame: the motion-reference frame its source states (card C: ground axes, or the seat's own).

@@ -3,14 +3,20 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Prescribed seat motion.
+/// Prescribed seat motion: a table (ATB card C) or a parametric catapult + rocket pulse. One enum for
+/// both stages: the seat file's [`PulseSpec`] (the file's units) and the model's
+/// `Pulse<TablePulse, ParametricPulse>` ([`crate::model::pulse`], SI, validated). The Table 1 tower
+/// reconstruction ([`crate::paper::pulse`]) is one way to make one.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub enum PulseSpec {
+pub enum Pulse<T, P> {
     /// A table (ATB card C).
-    Table(TablePulseSpec),
+    Table(T),
     /// A parametric catapult + rocket pulse.
-    Parametric(ParametricPulseSpec),
+    Parametric(P),
 }
+
+/// Prescribed seat motion as a seat file writes it.
+pub type PulseSpec = Pulse<TablePulseSpec, ParametricPulseSpec>;
 
 /// A tabulated seat motion (ATB card C.5 rows).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -19,7 +19,7 @@ use crate::fit::report::FitReport;
 use crate::fit::{fit, FitOptions};
 use crate::lumped::model::{LumpedModel, Spring};
 use crate::lumped::solver::simulate as lumped_simulate;
-use crate::model::pulse::Pulse;
+use crate::spec::pulse::Pulse;
 use crate::outputs::simulation::Simulation;
 use crate::paper::data::table2;
 use crate::scenario::build::Scenario;

@@ -4,12 +4,12 @@
 use nalgebra::Vector3;
 
 use super::ctx::Ctx;
-use crate::model::pulse::{ParametricPulse, Pulse, TablePulse};
-use crate::spec::pulse::{PulseSpec, TableInterpolationSpec};
+use crate::model::pulse::{ParametricPulse, TablePulse};
+use crate::spec::pulse::{Pulse, PulseSpec, TableInterpolationSpec};
 use crate::units::{DEG, G};
 use crate::Result;
 
-pub(super) fn pulse(ctx: &Ctx, p: &PulseSpec) -> Result<Pulse> {
+pub(super) fn pulse(ctx: &Ctx, p: &PulseSpec) -> Result<Pulse<TablePulse, ParametricPulse>> {
     match p {
         PulseSpec::Table(t) => {
             let rows = &t.rows_s_g_deg_s2;
