@@ -8,7 +8,7 @@
 
 use egress::forces::contact::ForceLaw;
 use egress::forces::joint::ElasticLaw;
-use egress::model::assembly::desc::{BeltPointDesc, JointType};
+use egress::model::assembly::desc::BeltPointDesc;
 use egress::scenario::build::build;
 use egress::scenario::settle::settle;
 use egress::spec::scenario::ScenarioSpec;
@@ -61,9 +61,9 @@ fn main() {
         .joints
         .iter()
         .map(|j| {
-            let kind = match j.kind {
-                JointType::Ball => json!({"type": "Ball"}),
-                JointType::Pin { axis } => json!({"type": "Pin", "axis": v3(&axis.into_inner())}),
+            let kind = match j.pin_axis {
+                None => json!({"type": "Ball"}),
+                Some(axis) => json!({"type": "Pin", "axis": v3(&axis.into_inner())}),
             };
             json!({
                 "name": j.name,

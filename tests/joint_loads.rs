@@ -10,7 +10,7 @@ use egress::forces::contact::{ForceLaw, Friction};
 use egress::forces::ellipsoid::ContactPlane;
 use egress::forces::joint::{AngularSpring, ElasticLaw, JointDamping, ResistanceLaw};
 use egress::model::assembly::desc::{
-    AssemblyDesc, BodyDesc, ContactEllipsoid, EdgeRule, JointDesc, JointType, PlaneContactDesc, SeatDesc,
+    AssemblyDesc, BodyDesc, ContactEllipsoid, EdgeRule, JointDesc, PlaneContactDesc, SeatDesc,
     SeatPlane,
 };
 use egress::model::assembly::Assembly;
@@ -59,7 +59,7 @@ fn two_bodies(
         point_in_child: child_point,
         frame_in_parent: UnitQuaternion::identity(),
         frame_in_child: None,
-        kind: JointType::Ball,
+        pin_axis: None,
         resistance: Some(ResistanceLaw {
             kind: ElasticLaw::Ball { flexure: spring, torsion: spring },
             damping: JointDamping::new(damping, 0.0, 1.0).unwrap(),

@@ -15,7 +15,7 @@ use egress::lumped::model::{DampingMode, LumpedModel, Spring};
 use egress::lumped::solver::simulate;
 use egress::model::assembly::desc::{
     AssemblyDesc, BeltDesc, BeltPointDesc, BodyDesc, ContactEllipsoid, EdgeRule, EllipsoidContactDesc,
-    JointDesc, JointType, PlaneContactDesc, SeatAnchor, SeatDesc, SeatPlane,
+    JointDesc, PlaneContactDesc, SeatAnchor, SeatDesc, SeatPlane,
 };
 use egress::model::assembly::Assembly;
 use egress::model::ground::GroundFrame;
@@ -57,7 +57,7 @@ fn joint(
     parent: &str,
     child: &str,
     at: Vector3<f64>,
-    kind: JointType,
+    pin_axis: Option<Unit<Vector3<f64>>>,
     r: Option<ResistanceLaw>,
 ) -> JointDesc {
     let pos = |n: &str| bodies.iter().find(|b| b.name == n).unwrap().position;
@@ -69,7 +69,7 @@ fn joint(
         point_in_child: at - pos(child),
         frame_in_parent: UnitQuaternion::identity(),
         frame_in_child: None,
-        kind,
+        pin_axis,
         resistance: r,
     }
 }
@@ -82,13 +82,13 @@ fn ball(k: f64, c: f64) -> ResistanceLaw {
     }
 }
 
-fn pin_y(k: f64, c: f64) -> (JointType, Option<ResistanceLaw>) {
+fn pin_y(k: f64, c: f64) -> (Option<Unit<Vector3<f64>>>, Option<ResistanceLaw>) {
     let axis = Vector3::y_axis();
     let r = ResistanceLaw {
         kind: ElasticLaw::Pin { axis, spring: AngularSpring::linear(k).unwrap() },
         damping: JointDamping::new(c, 0.0, 1.0).unwrap(),
     };
-    (JointType::Pin { axis }, Some(r))
+    (Some(axis), Some(r))
 }
 
 fn plane(name: &str, point: Vector3<f64>, normal: Vector3<f64>) -> SeatPlane {
@@ -281,7 +281,7 @@ fn chain(
     }
     let mut joints = vec![];
     for i in 1..=links {
-        let (kind, r) = if i == 2 { pin_y(k, c) } else { (JointType::Ball, Some(ball(k, c))) };
+        let (pin_axis, r) = if i == 2 { pin_y(k, c) } else { (None, Some(ball(k, c))) };
         let at = tops[i - 1];
         let (p, ch) = (&bodies[i - 1], &bodies[i]);
         joints.push(JointDesc {
@@ -292,7 +292,7 @@ fn chain(
             point_in_child: ch.orientation.inverse() * (at - ch.position),
             frame_in_parent: UnitQuaternion::identity(),
             frame_in_child: None,
-            kind,
+            pin_axis,
             resistance: r,
         });
     }
@@ -414,7 +414,7 @@ fn invalid_trees_are_rejected() {
     let b = |n: &str, z: f64| body(n, 1.0, Vector3::new(0.0, 0.0, z), Vector3::repeat(0.05));
     let bodies = vec![b("a", 0.0), b("b", -0.1), b("c", -0.2)];
     let j = |p: &str, c: &str, z: f64| {
-        joint(&bodies, &format!("{p}{c}"), p, c, Vector3::new(0.0, 0.0, z), JointType::Ball, None)
+        joint(&bodies, &format!("{p}{c}"), p, c, Vector3::new(0.0, 0.0, z), None, None)
     };
     let cases = [
         (vec![j("a", "b", -0.05), JointDesc { child: "x".into(), ..j("b", "c", -0.15) }], "no body named"),
@@ -432,7 +432,7 @@ fn invalid_trees_are_rejected() {
             "{err} (wanted `{want}`)"
         );
     }
-    let mut gap = joint(&bodies, "ab", "a", "b", Vector3::new(0.0, 0.0, -0.05), JointType::Ball, None);
+    let mut gap = joint(&bodies, "ab", "a", "b", Vector3::new(0.0, 0.0, -0.05), None, None);
     gap.point_in_child.x += 1e-3;
     let d = desc("tree", bodies[..2].to_vec(), vec![gap], vec![], vec![], SeatMotion::stationary());
     assert!(Assembly::new(d).unwrap_err().to_string().contains("apart"));
@@ -590,7 +590,7 @@ fn occupant16() -> Assembly {
             p,
             c,
             v(0.135, 0.0, z),
-            JointType::Ball,
+            None,
             Some(spine.clone()),
         ));
     }
@@ -603,7 +603,7 @@ fn occupant16() -> Assembly {
             "LT",
             &n("UL"),
             v(0.15, y, -0.08),
-            JointType::Ball,
+            None,
             Some(limb.clone()),
         ));
         joints.push(joint(&bodies, &n("knee"), &n("UL"), &n("LL"), v(0.57, y, -0.08), knee, knee_r));
@@ -613,7 +613,7 @@ fn occupant16() -> Assembly {
             &n("LL"),
             &n("F"),
             v(0.57, y, 0.37),
-            JointType::Ball,
+            None,
             Some(limb.clone()),
         ));
         let (elbow, elbow_r) = pin_y(10.0, 0.5);
@@ -623,7 +623,7 @@ fn occupant16() -> Assembly {
             "UT",
             &n("UA"),
             v(0.13, ya, -0.56),
-            JointType::Ball,
+            None,
             Some(limb.clone()),
         ));
         joints.push(joint(&bodies, &n("elbow"), &n("UA"), &n("LA"), v(0.13, ya, -0.28), elbow, elbow_r));

@@ -286,7 +286,7 @@ fn heavy_occupants_re_pose_in_the_tower_seat() {
         let (settled, _) = settle(&sc, spec.settle_max_s).unwrap_or_else(|e| panic!("{name}: {e}"));
         let a = &settled.assembly;
         for (j, d) in a.joints().iter().zip(&a.desc().joints) {
-            if let egress::model::assembly::desc::JointType::Pin { axis } = d.kind {
+            if let Some(axis) = d.pin_axis {
                 let (bp, bc) = (&a.desc().bodies[j.parent], &a.desc().bodies[j.child]);
                 let ap = bp.orientation * d.frame_in_parent * axis;
                 let ac = bc.orientation * j.frame_in_child * axis;

@@ -8,7 +8,6 @@ use nalgebra::{UnitQuaternion, Vector3};
 use rapier3d_f64::math::{Pose, Rotation, Vector};
 use rapier3d_f64::prelude::*;
 
-use crate::model::assembly::desc::JointType;
 use crate::model::assembly::Assembly;
 use crate::spec::choice::JointMethod;
 
@@ -122,9 +121,9 @@ impl World {
         for &j in assembly.joint_order() {
             let (jd, jr) = (&desc.joints[j], &assembly.joints()[j]);
             // rapier's free revolute axis is the joint frames' x axis: turn x onto the pin axis.
-            let (mask, to_axis) = match jd.kind {
-                JointType::Ball => (JointAxesMask::LOCKED_SPHERICAL_AXES, UnitQuaternion::identity()),
-                JointType::Pin { axis } => (
+            let (mask, to_axis) = match jd.pin_axis {
+                None => (JointAxesMask::LOCKED_SPHERICAL_AXES, UnitQuaternion::identity()),
+                Some(axis) => (
                     JointAxesMask::LOCKED_REVOLUTE_AXES,
                     UnitQuaternion::rotation_between(&Vector3::x(), &axis).unwrap_or_else(|| {
                         UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI)

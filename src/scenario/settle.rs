@@ -11,7 +11,7 @@ use nalgebra::{UnitQuaternion, Vector3};
 use serde::Serialize;
 
 use crate::engine::run::{run, Settings};
-use crate::model::assembly::desc::{AssemblyDesc, JointType};
+use crate::model::assembly::desc::AssemblyDesc;
 use crate::model::assembly::Assembly;
 use crate::model::seat_motion::SeatMotion;
 use crate::scenario::build::Scenario;
@@ -356,7 +356,7 @@ fn relax_once(
     for &j in a.joint_order() {
         let (jr, jd) = (&joints[j], &desc.joints[j]);
         let (pp, pq) = bodies[jr.parent];
-        if let (true, JointType::Pin { axis }) = (align, jd.kind) {
+        if let (true, Some(axis)) = (align, jd.pin_axis) {
             let ap = pq * jd.frame_in_parent * axis;
             let ac = bodies[jr.child].1 * jr.frame_in_child * axis;
             if let Some(r) = UnitQuaternion::rotation_between_axis(&ac, &ap) {

@@ -48,18 +48,6 @@ pub struct BodyDesc {
     pub ellipsoids: Vec<ContactEllipsoid>,
 }
 
-/// The kinematic type of a joint.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum JointType {
-    /// Ball-and-socket: three rotational degrees of freedom.
-    Ball,
-    /// Pin (hinge): one rotational degree of freedom about `axis`.
-    Pin {
-        /// Hinge axis, unit vector in the joint frame (see [`JointDesc::frame_in_parent`]).
-        axis: Unit<Vector3<f64>>,
-    },
-}
-
 /// A joint between a parent and a child body.
 ///
 /// Default frame: the parent and child body frames, as each field says.
@@ -87,8 +75,9 @@ pub struct JointDesc {
     /// the two joint frames coincide, which need not be the initial posture); a pin joint's two hinge
     /// axes must then coincide in the initial posture (within 1e-4 rad, the alignment impulse joints keep).
     pub frame_in_child: Option<UnitQuaternion<f64>>,
-    /// Ball or pin.
-    pub kind: JointType,
+    /// Hinge axis, unit vector in the joint frame (see [`JointDesc::frame_in_parent`]): a pin joint
+    /// (one rotational degree of freedom about it); `None`: ball and socket (three).
+    pub pin_axis: Option<Unit<Vector3<f64>>>,
     /// Resistance torques (springs, stops, damping), or `None` for a free joint. Its kind must match
     /// `kind` (ball springs on a ball joint; a pin spring about the same axis on a pin joint).
     pub resistance: Option<ResistanceLaw>,

@@ -6,7 +6,7 @@ use std::collections::HashMap;
 use nalgebra::Vector3;
 
 use crate::forces::joint::ElasticLaw;
-use crate::model::assembly::desc::{AssemblyDesc, BeltPointDesc, BodyDesc, JointDesc, JointType};
+use crate::model::assembly::desc::{AssemblyDesc, BeltPointDesc, BodyDesc, JointDesc};
 use crate::model::assembly::desc::{WindBlockerDesc, WindPressureDesc};
 use crate::model::assembly::{Assembly, ResolvedBeltPoint, ResolvedJoint, ResolvedWind, JOINT_GAP_TOL};
 use crate::spec::choice::WindMethod;
@@ -86,7 +86,7 @@ impl Assembly {
             let frame_in_child = match jd.frame_in_child {
                 None => derived,
                 Some(given) => {
-                    if let JointType::Pin { axis } = jd.kind {
+                    if let Some(axis) = jd.pin_axis {
                         // both hinge axes in the seat frame
                         let ap = bp.orientation * jd.frame_in_parent * axis.into_inner();
                         let ac = bc.orientation * given * axis.into_inner();
@@ -272,13 +272,13 @@ fn validate_body(b: &BodyDesc) -> std::result::Result<(), String> {
 }
 
 fn validate_resistance(jd: &JointDesc) -> std::result::Result<(), String> {
-    match (&jd.kind, jd.resistance.as_ref().map(|r| &r.kind)) {
-        (_, None) | (JointType::Ball, Some(ElasticLaw::Ball { .. } | ElasticLaw::BallTable { .. })) => Ok(()),
+    match (&jd.pin_axis, jd.resistance.as_ref().map(|r| &r.kind)) {
+        (_, None) | (None, Some(ElasticLaw::Ball { .. } | ElasticLaw::BallTable { .. })) => Ok(()),
         (
-            JointType::Pin { axis },
+            Some(axis),
             Some(ElasticLaw::Pin { axis: ra, .. } | ElasticLaw::PinTable { axis: ra, .. }),
         ) if (axis.into_inner() - ra.into_inner()).norm() < 1e-9 => Ok(()),
-        (JointType::Pin { .. }, Some(ElasticLaw::Pin { .. } | ElasticLaw::PinTable { .. })) => {
+        (Some(_), Some(ElasticLaw::Pin { .. } | ElasticLaw::PinTable { .. })) => {
             Err(format!("joint `{}`: resistance pin axis differs from the joint's axis", jd.name))
         }
         _ => Err(format!("joint `{}`: resistance kind does not match the joint kind", jd.name)),

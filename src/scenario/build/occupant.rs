@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 
 use super::laws::spring;
 use crate::forces::joint::{AngularSpring, ElasticLaw, JointDamping, ResistanceLaw};
-use crate::model::assembly::desc::{BodyDesc, ContactEllipsoid, JointDesc, JointType};
+use crate::model::assembly::desc::{BodyDesc, ContactEllipsoid, JointDesc};
 use crate::model::body::{Occupant, Posture, Seat};
 use crate::spec::choice::JointKind;
 use crate::spec::scenario::{JointNeutral, ScenarioSpec};
@@ -55,7 +55,7 @@ pub(super) fn pitched(
 pub(super) fn align_pin_axes(bodies: &[BodyDesc], joints: &mut [JointDesc], notes: &mut Vec<String>) {
     let orientation = |name: &str| bodies.iter().find(|b| b.name == name).map(|b| b.orientation);
     for jd in joints.iter_mut() {
-        let (JointType::Pin { axis }, Some(given)) = (jd.kind, jd.frame_in_child) else { continue };
+        let (Some(axis), Some(given)) = (jd.pin_axis, jd.frame_in_child) else { continue };
         let (Some(op), Some(oc)) = (orientation(&jd.parent), orientation(&jd.child)) else { continue };
         let ap = op * jd.frame_in_parent * axis.into_inner();
         let ac = oc * given * axis.into_inner();
@@ -132,7 +132,7 @@ pub(super) fn joints(spec: &ScenarioSpec, occ: &Occupant, notes: &mut Vec<String
         if r.torsion.as_ref().is_some_and(|t| t.torque_function.is_some()) {
             return Err(refused("torsion"));
         }
-        let (kind, res_kind) = match &j.kind {
+        let (pin_axis, res_kind) = match &j.kind {
             JointKind::Ball => {
                 let torsion = match &r.torsion {
                     Some(t) => spring(t)?,
@@ -145,7 +145,7 @@ pub(super) fn joints(spec: &ScenarioSpec, occ: &Occupant, notes: &mut Vec<String
                     }
                     None => ElasticLaw::Ball { flexure: spring(&r.flexure)?, torsion },
                 };
-                (JointType::Ball, kind)
+                (None, kind)
             }
             JointKind::Pin => {
                 let kind = match r.flexure.torque_function {
@@ -158,7 +158,7 @@ pub(super) fn joints(spec: &ScenarioSpec, occ: &Occupant, notes: &mut Vec<String
                     }
                     None => ElasticLaw::Pin { axis: Vector3::y_axis(), spring: spring(&r.flexure)? },
                 };
-                (JointType::Pin { axis: Vector3::y_axis() }, kind)
+                (Some(Vector3::y_axis()), kind)
             }
         };
         joints.push(JointDesc {
@@ -172,7 +172,7 @@ pub(super) fn joints(spec: &ScenarioSpec, occ: &Occupant, notes: &mut Vec<String
                 JointNeutral::Deck => Some(quat(&j.frame_in_child)),
                 JointNeutral::Posture => None,
             },
-            kind,
+            pin_axis,
             resistance: Some(ResistanceLaw { kind: res_kind, damping }),
         });
     }
