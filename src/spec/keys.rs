@@ -23,52 +23,52 @@ pub enum Kind {
     Count,
 }
 
-/// A key's value, parsed by its [`Kind`].
+/// A key's value, parsed by its [`Kind`] (which it keeps: an accessor of another kind is an error).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Value {
-    /// [`Kind::Number`].
-    Number(f64),
-    /// [`Kind::Flag`].
-    Flag(bool),
-    /// [`Kind::Choice`]: the index of the word in the list.
-    Choice(usize),
-    /// [`Kind::Count`].
-    Count(usize),
+pub struct Value {
+    /// The kind it was parsed by.
+    kind: Kind,
+    /// [`Kind::Number`]: the number (in the key's unit); otherwise 0.
+    number: f64,
+    /// [`Kind::Choice`]: the index of the word in the list; [`Kind::Count`]: the count; otherwise 0.
+    whole: usize,
+    /// [`Kind::Flag`]: the flag; otherwise `false`.
+    flag: bool,
 }
 
 impl Value {
+    fn of(kind: Kind) -> Value {
+        Value { kind, number: 0.0, whole: 0, flag: false }
+    }
     fn wrong(&self, want: &str) -> Error {
         Error::input("--set", format!("internal: key registry applies a {want} to {self:?}"))
     }
     /// The number.
     pub fn num(&self) -> Result<f64> {
-        if let Value::Number(x) = self {
-            Ok(*x)
-        } else {
-            Err(self.wrong("number"))
+        match self.kind {
+            Kind::Number(_) => Ok(self.number),
+            _ => Err(self.wrong("number")),
         }
     }
     /// The flag.
     pub fn flag(&self) -> Result<bool> {
-        if let Value::Flag(b) = self {
-            Ok(*b)
-        } else {
-            Err(self.wrong("flag"))
+        match self.kind {
+            Kind::Flag => Ok(self.flag),
+            _ => Err(self.wrong("flag")),
         }
     }
     /// The element of `options` the chosen word names (`options` in the order of the key's words).
     pub fn pick<T: Clone>(&self, options: &[T]) -> Result<T> {
-        match self {
-            Value::Choice(i) if *i < options.len() => Ok(options[*i].clone()),
+        match self.kind {
+            Kind::Choice(_) if self.whole < options.len() => Ok(options[self.whole].clone()),
             _ => Err(self.wrong("choice")),
         }
     }
     /// The count.
     pub fn count(&self) -> Result<usize> {
-        if let Value::Count(n) = self {
-            Ok(*n)
-        } else {
-            Err(self.wrong("count"))
+        match self.kind {
+            Kind::Count => Ok(self.whole),
+            _ => Err(self.wrong("count")),
         }
     }
 }
@@ -127,15 +127,15 @@ impl Key {
             Kind::Number(_) => {
                 let x: f64 = v.parse().map_err(|_| bad(format!("{key}: `{v}` is not a number")))?;
                 if x.is_finite() {
-                    Ok(Value::Number(x))
+                    Ok(Value { number: x, ..Value::of(self.kind) })
                 } else {
                     Err(bad(format!("{key}: `{v}` is not finite")))
                 }
             }
             Kind::Flag => {
-                v.parse().map(Value::Flag).map_err(|_| bad(format!("{key}: `{v}` (use true or false)")))
+                v.parse().map(|flag| Value { flag, ..Value::of(self.kind) }).map_err(|_| bad(format!("{key}: `{v}` (use true or false)")))
             }
-            Kind::Choice(words) => words.iter().position(|w| *w == v).map(Value::Choice).ok_or_else(|| {
+            Kind::Choice(words) => words.iter().position(|w| *w == v).map(|whole| Value { whole, ..Value::of(self.kind) }).ok_or_else(|| {
                 let hint =
                     if self.name == "pulse" { "; CSV and tower pulses have their own flags" } else { "" };
                 bad(format!("{key}: `{v}` (use {}{hint})", words.join(" or ")))
@@ -144,7 +144,7 @@ impl Key {
                 .parse()
                 .ok()
                 .filter(|n| *n >= 1)
-                .map(Value::Count)
+                .map(|whole| Value { whole, ..Value::of(self.kind) })
                 .ok_or_else(|| bad(format!("{key}: `{v}` (a whole number >= 1)"))),
         }
     }
