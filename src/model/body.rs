@@ -236,7 +236,7 @@ impl Seat {
                 std::iter::once(a.segment.as_str()).chain(a.blockers.iter().map(|b| b.0.as_str()))
             }));
             v.extend(w.pressures.iter().filter_map(|p| match &p.law {
-                WindLaw::Velocity { velocity_segment, .. } => Some(velocity_segment.as_str()),
+                WindLaw::Velocity { source, .. } => source.as_deref(),
                 WindLaw::Table { .. } => None,
             }));
         }
@@ -482,22 +482,24 @@ pub struct WindPressure {
     pub law: WindLaw,
 }
 
-/// A wind pressure law; see [`crate::forces::wind`].
-#[derive(Debug, Clone)]
+/// A wind pressure law (ATB card E.6), as the seat holds it and the engine reads it
+/// ([`crate::model::assembly::desc::AssemblyDesc::wind_pressures`]); see [`crate::forces::wind`].
+#[derive(Debug, Clone, PartialEq)]
 pub enum WindLaw {
-    /// Velocity mode: per ground-axes component `-sign(V_i) Cd rho V_i^2 / 2`.
+    /// Velocity mode: per ground-axes component `-sign(V_i) Cd rho V_i^2 / 2`, with `V` the velocity
+    /// of the seat's C.G. (`source: None`) or of segment `source`'s C.G. relative to the ground.
     Velocity {
-        /// Air density `gamma p_abs / c^2` [kg/m^3].
+        /// Air density `gamma p_abs / c^2` [kg/m^3], > 0.
         density_kg_m3: f64,
-        /// Segment whose C.G. velocity relative to the ground makes the wind.
-        velocity_segment: String,
+        /// Segment whose C.G. velocity makes the wind; `None`: the seat.
+        source: Option<String>,
     },
-    /// Table mode: pressure \[Pa\] in the ground's axes against time \[s\].
+    /// Table mode: pressure \[Pa\] in the ground's axes against time \[s\] (linear, held at the ends).
     Table {
         /// Times \[s\], strictly increasing.
         time_s: Vec<f64>,
         /// Pressure vectors \[Pa\], ground axes.
-        pressure_pa: Vec<Vector3<f64>>,
+        pressure_ground_pa: Vec<Vector3<f64>>,
     },
 }
 

@@ -8,6 +8,7 @@ use crate::forces::belt::BeltLaw;
 use crate::forces::contact::{ForceLaw, Friction};
 use crate::forces::ellipsoid::ContactPlane;
 use crate::forces::joint::ResistanceLaw;
+use crate::model::body::WindLaw;
 use crate::model::ground::GroundFrame;
 use crate::model::seat_motion::SeatMotion;
 use crate::spec::choice::PlaneOwner;
@@ -219,29 +220,9 @@ pub struct AssemblyDesc {
     /// The engine frame relative to the ground frame (still air).
     pub ground: GroundFrame,
     /// Wind pressure laws, referred to by index from `wind`.
-    pub wind_pressures: Vec<WindPressureDesc>,
+    pub wind_pressures: Vec<WindLaw>,
     /// Wind allocations (applied from t = 0 on; none during the settle).
     pub wind: Vec<WindDesc>,
-}
-
-/// A wind pressure law (ATB card E.6); see [`crate::forces::wind`].
-#[derive(Debug, Clone, PartialEq)]
-pub enum WindPressureDesc {
-    /// Per ground-axes component `-sign(V_i) Cd rho V_i^2 / 2`, with `V` the velocity of the
-    /// seat's C.G. (`source: None`) or of body `source`'s C.G. relative to the ground.
-    Velocity {
-        /// Air density [kg/m^3].
-        density_kg_m3: f64,
-        /// Body whose C.G. velocity makes the wind; `None`: the seat.
-        source: Option<String>,
-    },
-    /// Pressure vectors \[Pa\] in the ground's axes against time \[s\] (linear, held at the ends).
-    Table {
-        /// Times \[s\], strictly increasing.
-        time_s: Vec<f64>,
-        /// Pressure vectors, ground axes \[Pa\].
-        pressure_ground_pa: Vec<Vector3<f64>>,
-    },
 }
 
 /// An ellipsoid that shades a wind allocation: one fixed in the seat, in the seat frame (its `centre`

@@ -7,7 +7,8 @@ use nalgebra::Vector3;
 
 use crate::forces::joint::ElasticLaw;
 use crate::model::assembly::desc::{AssemblyDesc, BeltPointDesc, BodyDesc, JointDesc};
-use crate::model::assembly::desc::{WindBlockerDesc, WindPressureDesc};
+use crate::model::assembly::desc::WindBlockerDesc;
+use crate::model::body::WindLaw;
 use crate::model::assembly::{Assembly, ResolvedBeltPoint, ResolvedJoint, ResolvedWind, JOINT_GAP_TOL};
 use crate::spec::choice::WindMethod;
 use crate::{Error, Result};
@@ -176,7 +177,7 @@ impl Assembly {
         let mut wind_sources = Vec::with_capacity(desc.wind_pressures.len());
         for (k, p) in desc.wind_pressures.iter().enumerate() {
             wind_sources.push(match p {
-                WindPressureDesc::Velocity { density_kg_m3, source } => {
+                WindLaw::Velocity { density_kg_m3, source } => {
                     if !(density_kg_m3.is_finite() && *density_kg_m3 > 0.0) {
                         return Err(bad(
                             format!("wind_pressures[{k}].density_kg_m3"),
@@ -185,7 +186,7 @@ impl Assembly {
                     }
                     source.as_deref().map(|b| body(format!("wind_pressures[{k}].source"), b)).transpose()?
                 }
-                WindPressureDesc::Table { time_s, pressure_ground_pa } => {
+                WindLaw::Table { time_s, pressure_ground_pa } => {
                     if time_s.is_empty()
                         || time_s.len() != pressure_ground_pa.len()
                         || time_s.windows(2).any(|w| !(w[1] > w[0]))

@@ -74,14 +74,10 @@ pub(super) fn wind(
                         return Err(ctx.err(format!("{path}{f}"), format!("must be > 0, got {v}")));
                     }
                 }
+                let source = seat_segment(ctx, &format!("{path}velocity_segment"), velocity_segment, seat)?;
                 WindLaw::Velocity {
                     density_kg_m3: specific_heat_ratio * pa.si / (c.si * c.si),
-                    velocity_segment: seat_segment(
-                        ctx,
-                        &format!("{path}velocity_segment"),
-                        velocity_segment,
-                        seat,
-                    )?,
+                    source: (source != seat).then_some(source),
                 }
             }
             WindLawSpec::Table { rows_s_psi, rows_s_pa } => {
@@ -95,7 +91,7 @@ pub(super) fn wind(
                 time_rows(ctx, &format!("{path}{f}"), rows)?;
                 WindLaw::Table {
                     time_s: rows.iter().map(|r| r[0]).collect(),
-                    pressure_pa: rows.iter().map(|r| k * Vector3::new(r[1], r[2], r[3])).collect(),
+                    pressure_ground_pa: rows.iter().map(|r| k * Vector3::new(r[1], r[2], r[3])).collect(),
                 }
             }
         };

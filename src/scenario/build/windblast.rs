@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use super::occupant::quat;
 use crate::model::assembly::desc::{ContactEllipsoid, SeatPlane};
-use crate::model::assembly::desc::{WindBlockerDesc, WindDesc, WindPressureDesc};
+use crate::model::assembly::desc::{WindBlockerDesc, WindDesc};
 use crate::model::body::{Seat, Wind, WindLaw};
 use crate::spec::choice::WindMethod;
 use crate::Result;
@@ -17,20 +17,8 @@ pub(super) fn windblast(
     w: &Wind,
     planes: &[SeatPlane],
     ell_index: &BTreeMap<usize, (String, usize)>,
-) -> Result<(Vec<WindPressureDesc>, Vec<WindDesc>)> {
-    let pressures = w
-        .pressures
-        .iter()
-        .map(|p| match &p.law {
-            WindLaw::Velocity { density_kg_m3, velocity_segment } => WindPressureDesc::Velocity {
-                density_kg_m3: *density_kg_m3,
-                source: (velocity_segment != &seat.body.name).then(|| velocity_segment.clone()),
-            },
-            WindLaw::Table { time_s, pressure_pa } => {
-                WindPressureDesc::Table { time_s: time_s.clone(), pressure_ground_pa: pressure_pa.clone() }
-            }
-        })
-        .collect();
+) -> Result<(Vec<WindLaw>, Vec<WindDesc>)> {
+    let pressures = w.pressures.iter().map(|p| p.law.clone()).collect();
     let own = |extra: Option<usize>| extra.and_then(|k| ell_index.get(&k)).map_or(0, |(_, i)| *i);
     let seat_ellipsoid = |extra: Option<usize>| {
         let e = extra.map_or(&seat.body.ellipsoid, |k| &seat.extra_ellipsoids[k].ellipsoid);
