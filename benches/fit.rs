@@ -2,8 +2,9 @@
 //! (target < 200 ms), one core. Results are recorded in `validation/benchmarks.md`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use egress::fit::problem::{FitSeries, ModelKind};
+use egress::fit::problem::FitSeries;
 use egress::fit::{fit, FitOptions};
+use egress::lumped::model::ModelKind;
 use egress::lumped::model::{DampingMode, LumpedModel, Spring};
 use egress::lumped::solver::simulate;
 use egress::paper::pulse::TowerStats;
@@ -28,7 +29,7 @@ fn campaign(n: usize) -> (LumpedModel, Vec<FitSeries>) {
     let model = LumpedModel::new(
         "bench",
         145.0 * LB_MASS,
-        Spring::Bilinear { k1: 1000.0 * LBF_PER_IN, k2: 2000.0 * LBF_PER_IN, dbot: 0.75 * INCH },
+        Spring::bilinear(1000.0 * LBF_PER_IN, 2000.0 * LBF_PER_IN, 0.75 * INCH),
         0.3,
         DampingMode::RatioEachPhase,
     )

@@ -12,7 +12,7 @@ use std::path::PathBuf;
 use rayon::prelude::*;
 
 use egress::io::write::write_atomic;
-use egress::lumped::model::Spring;
+use egress::lumped::model::{Bottoming, Spring};
 use egress::paper::data::{table1, table2};
 use egress::plot::{draw, Chart, Line};
 use egress::population::regression::{samples, Regression, Sample};
@@ -188,11 +188,13 @@ fn main() -> egress::Result<()> {
     for c in table2()?.into_iter().filter(|c| c.human) {
         let w = c.linear.mass_kg / egress::units::LB_MASS;
         let k = match c.linear.spring {
-            Spring::Linear { k } => k / LBF_PER_IN,
+            Spring { k1: k, bottoming: None } => k / LBF_PER_IN,
             _ => f64::NAN,
         };
         let (k1, k2, dbot) = match c.bilinear.spring {
-            Spring::Bilinear { k1, k2, dbot } => (k1 / LBF_PER_IN, k2 / LBF_PER_IN, dbot / INCH),
+            Spring { k1, bottoming: Some(Bottoming { k2, dbot }) } => {
+                (k1 / LBF_PER_IN, k2 / LBF_PER_IN, dbot / INCH)
+            }
             _ => (f64::NAN, f64::NAN, f64::NAN),
         };
         writeln!(csv, "paper Table 2 {},\"Calspan Simulator human\",\"-\",{w:.0},,,,{k:.0},{:.2},,{k1:.0},{k2:.0},{dbot:.2},{:.2},,,,", c.id, c.linear.damping_ratio, c.bilinear.damping_ratio).ok();

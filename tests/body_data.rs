@@ -1,16 +1,16 @@
 //! Occupant and seat data: the built-in RON files against independent numbers, and bad input rejected cleanly.
 
-use egress::model::body::EjectionConfig;
 use egress::forces::belt::PointFriction;
+use egress::model::body::EjectionConfig;
 use egress::model::body::Quantity;
-use egress::spec::seat::ContactLaw;
 use egress::model::load::{
     builtin_occupant, builtin_seat, load_occupant, load_occupant_str, load_seat_str, BUILTIN_OCCUPANTS,
     BUILTIN_SEATS,
 };
-use egress::spec::pulse::Pulse;
 use egress::spec::choice::JointKind;
 use egress::spec::choice::PlaneOwner;
+use egress::spec::pulse::Pulse;
+use egress::spec::seat::ContactLaw;
 use egress::units::{DEG, FOOT, G, INCH, LBF, LBF_IN, LB_MASS};
 use egress::Error;
 

@@ -3,8 +3,9 @@
 //! fits, single test and campaign. Noise: white Gaussian displacement noise (digitizing error), the case
 //! the Jacobian intervals are built for.
 
-use egress::fit::problem::{FitSeries, ModelKind};
+use egress::fit::problem::FitSeries;
 use egress::fit::{fit, FitOptions};
+use egress::lumped::model::ModelKind;
 use egress::lumped::model::{DampingMode, LumpedModel, Spring};
 use egress::lumped::solver::simulate;
 use egress::paper::pulse::TowerStats;
@@ -77,9 +78,8 @@ fn coverage(kind: ModelKind, truth: &LumpedModel, truth_vec: &[f64], campaign: b
 
 fn linear_truth() -> (LumpedModel, Vec<f64>) {
     let k = 1500.0 * LBF_PER_IN;
-    let m =
-        LumpedModel::new("truth", 145.0 * LB_MASS, Spring::Linear { k }, 0.3, DampingMode::RatioEachPhase)
-            .unwrap();
+    let m = LumpedModel::new("truth", 145.0 * LB_MASS, Spring::linear(k), 0.3, DampingMode::RatioEachPhase)
+        .unwrap();
     (m, vec![k, 0.3])
 }
 
@@ -88,7 +88,7 @@ fn bilinear_truth() -> (LumpedModel, Vec<f64>) {
     let m = LumpedModel::new(
         "truth",
         145.0 * LB_MASS,
-        Spring::Bilinear { k1, k2, dbot: d },
+        Spring::bilinear(k1, k2, d),
         0.3,
         DampingMode::RatioEachPhase,
     )

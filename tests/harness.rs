@@ -474,7 +474,9 @@ fn aces2_points_follow_the_deck_friction_fields() {
     for (b, locked_at) in h.belts.iter().zip([vec![0, 4, 8], vec![0, 17], vec![0, 17]]) {
         for (i, p) in b.points.iter().enumerate() {
             match (p.friction, p.friction_function) {
-                (PointFriction::Locked, None) => assert!(locked_at.contains(&i), "{} point {i} locked", b.name),
+                (PointFriction::Locked, None) => {
+                    assert!(locked_at.contains(&i), "{} point {i} locked", b.name)
+                }
                 (PointFriction::Coulomb { mu }, Some(function)) => {
                     assert!(!locked_at.contains(&i), "{} point {i}", b.name);
                     assert_eq!((s.functions[function].id, mu), (16, 0.99));

@@ -10,8 +10,7 @@ use egress::forces::contact::{ForceLaw, Friction};
 use egress::forces::ellipsoid::ContactPlane;
 use egress::forces::joint::{AngularSpring, ElasticLaw, JointDamping, ResistanceLaw};
 use egress::model::assembly::desc::{
-    AssemblyDesc, BodyDesc, ContactEllipsoid, EdgeRule, JointDesc, PlaneContactDesc, SeatDesc,
-    SeatPlane,
+    AssemblyDesc, BodyDesc, ContactEllipsoid, EdgeRule, JointDesc, PlaneContactDesc, SeatDesc, SeatPlane,
 };
 use egress::model::assembly::Assembly;
 use egress::model::ground::GroundFrame;

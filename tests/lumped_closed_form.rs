@@ -46,8 +46,7 @@ fn max_rel_err(num: &[f64], exact: &[f64]) -> f64 {
 }
 
 fn linear(mass: f64, w: f64, z: f64) -> LumpedModel {
-    LumpedModel::new("test", mass, Spring::Linear { k: w * w * mass }, z, DampingMode::RatioEachPhase)
-        .unwrap()
+    LumpedModel::new("test", mass, Spring::linear(w * w * mass), z, DampingMode::RatioEachPhase).unwrap()
 }
 
 #[test]
@@ -180,7 +179,7 @@ fn bilinear_step_with_known_crossings() {
         let a0 = 4.5 * G;
         let t = grid(0.3, 1e-4);
         let a = vec![a0; t.len()];
-        let model = LumpedModel::new("bilinear", m, Spring::Bilinear { k1, k2, dbot }, z, mode).unwrap();
+        let model = LumpedModel::new("bilinear", m, Spring::bilinear(k1, k2, dbot), z, mode).unwrap();
         let r = simulate("bilinear step", &model, &t, &a).unwrap();
         let (exact, crossings) = bilinear_step_exact(m, k1, k2, dbot, z, mode, a0, &t);
         assert!(crossings >= 3, "test must exercise several crossings, got {crossings}");
@@ -197,14 +196,8 @@ fn bilinear_reduces_to_linear_below_dbot_and_when_k2_equals_k1() {
     let t = grid(0.3, 1e-4);
     let a = vec![12.0 * G; t.len()];
     let lin = simulate("l", &linear(m, (k / m).sqrt(), 0.4), &t, &a).unwrap();
-    let bil = LumpedModel::new(
-        "b",
-        m,
-        Spring::Bilinear { k1: k, k2: k, dbot: 0.005 },
-        0.4,
-        DampingMode::OneCoefficient,
-    )
-    .unwrap();
+    let bil =
+        LumpedModel::new("b", m, Spring::bilinear(k, k, 0.005), 0.4, DampingMode::OneCoefficient).unwrap();
     let b = simulate("b", &bil, &t, &a).unwrap();
     assert!(max_rel_err(&b.cg_disp_m, &lin.cg_disp_m) < 1e-12);
 }

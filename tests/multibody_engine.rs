@@ -204,7 +204,7 @@ fn acceptance_a_one_body_matches_lumped_linear_model() {
     let (asm, t, a) = one_body(K, 1e-4, t_end);
     let lumped = simulate(
         "A",
-        &LumpedModel::new("A", M, Spring::Linear { k: K }, ZETA, DampingMode::RatioEachPhase).unwrap(),
+        &LumpedModel::new("A", M, Spring::linear(K), ZETA, DampingMode::RatioEachPhase).unwrap(),
         &t,
         &a,
     )
@@ -584,28 +584,12 @@ fn occupant16() -> Assembly {
     let chain =
         [("LT", "L", -0.19), ("L", "CT", -0.31), ("CT", "UT", -0.42), ("UT", "N", -0.59), ("N", "H", -0.67)];
     for (p, c, z) in chain {
-        joints.push(joint(
-            &bodies,
-            &format!("{p}-{c}"),
-            p,
-            c,
-            v(0.135, 0.0, z),
-            None,
-            Some(spine.clone()),
-        ));
+        joints.push(joint(&bodies, &format!("{p}-{c}"), p, c, v(0.135, 0.0, z), None, Some(spine.clone())));
     }
     for (side, y, ya) in [("R", 0.1, 0.24), ("L", -0.1, -0.24)] {
         let n = |s: &str| format!("{s}{side}");
         let (knee, knee_r) = pin_y(10.0, 0.5);
-        joints.push(joint(
-            &bodies,
-            &n("hip"),
-            "LT",
-            &n("UL"),
-            v(0.15, y, -0.08),
-            None,
-            Some(limb.clone()),
-        ));
+        joints.push(joint(&bodies, &n("hip"), "LT", &n("UL"), v(0.15, y, -0.08), None, Some(limb.clone())));
         joints.push(joint(&bodies, &n("knee"), &n("UL"), &n("LL"), v(0.57, y, -0.08), knee, knee_r));
         joints.push(joint(
             &bodies,

@@ -126,7 +126,7 @@ fn fits_the_data_cannot_determine_exit_1_with_the_reason() {
     let mass_kg = 145.0 * egress::units::LB_MASS;
     let stiff = LumpedModel {
         mass_kg,
-        spring: Spring::Linear { k: 3e7 },
+        spring: Spring::linear(3e7),
         damping_ratio: 0.2,
         damping: DampingMode::RatioEachPhase,
     };

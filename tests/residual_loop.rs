@@ -153,14 +153,14 @@ fn augmented_matches_exact_solver() {
     let lin = LumpedModel::new(
         "lin",
         145.0 * LB_MASS,
-        Spring::Linear { k: 1500.0 * LBF_PER_IN },
+        Spring::linear(1500.0 * LBF_PER_IN),
         0.3,
         DampingMode::RatioEachPhase,
     )
     .unwrap();
     let one = LumpedModel {
         damping: DampingMode::OneCoefficient,
-        spring: Spring::Bilinear { k1: 1000.0 * LBF_PER_IN, k2: 2250.0 * LBF_PER_IN, dbot: 0.75 * INCH },
+        spring: Spring::bilinear(1000.0 * LBF_PER_IN, 2250.0 * LBF_PER_IN, 0.75 * INCH),
         ..bil
     };
     for (rate, tol) in [(2000.0, 1e-5), (10_000.0, 1e-6)] {

@@ -127,7 +127,7 @@ fn real_table1_loop() {
 /// (`validation/loop/tower/README.md`).
 #[test]
 fn linear_baseline_names_bottoming() {
-    use egress::fit::problem::ModelKind;
+    use egress::lumped::model::ModelKind;
     let o = TowerOptions {
         baseline: ModelKind::Linear,
         library: Effect::library(ModelKind::Linear),
@@ -167,7 +167,7 @@ fn linear_baseline_names_bottoming() {
 /// at least 8 of 10 seeds, and the held-out displacement error falls whenever it does.
 #[test]
 fn linear_baseline_on_bilinear_truth_finds_bottoming() {
-    use egress::fit::problem::ModelKind;
+    use egress::lumped::model::ModelKind;
     let o = TowerOptions {
         baseline: ModelKind::Linear,
         library: Effect::library(ModelKind::Linear),

@@ -18,7 +18,7 @@ use egress::atb::deck::Deck;
 use egress::atb::gebod;
 use egress::atb::import::import;
 use egress::io::testdata::{parse_csv, parse_pulse_csv, TestRecord};
-use egress::lumped::model::{LumpedModel, Spring};
+use egress::lumped::model::{Bottoming, LumpedModel, Spring};
 use egress::model::body::{Ellipsoid, Occupant, Seat, Segment};
 use egress::model::load::{load_occupant_str, load_seat_str};
 use egress::model::validate;
@@ -179,8 +179,8 @@ pub fn lumped(data: &[u8]) -> usize {
         Ok(m) => {
             positive("mass_kg", m.mass_kg);
             match m.spring {
-                Spring::Linear { k } => positive("k", k),
-                Spring::Bilinear { k1, k2, dbot } => {
+                Spring { k1: k, bottoming: None } => positive("k", k),
+                Spring { k1, bottoming: Some(Bottoming { k2, dbot }) } => {
                     positive("k1", k1);
                     positive("k2", k2);
                     positive("dbot", dbot);

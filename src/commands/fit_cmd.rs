@@ -3,12 +3,13 @@
 use std::path::{Path, PathBuf};
 
 use crate::commands::reduce_cmd::ReduceFlags;
-use crate::fit::problem::{FitSeries, ModelKind};
+use crate::fit::problem::FitSeries;
 use crate::fit::report::FitReport;
 use crate::fit::{fit, FitOptions};
 use crate::io::testdata::{cg_csv, read_csv};
 use crate::io::write::{write_atomic, write_json, RunDir};
 use crate::lumped::model::DampingMode;
+use crate::lumped::model::ModelKind;
 use crate::plot::{draw, Chart, Line};
 use crate::signal::reduce::reduce;
 use crate::units::{INCH, LB_MASS};

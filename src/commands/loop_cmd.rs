@@ -2,9 +2,9 @@
 
 use std::path::PathBuf;
 
-use crate::fit::problem::ModelKind;
 use crate::io::testdata::read_csv;
 use crate::lumped::model::DampingMode;
+use crate::lumped::model::ModelKind;
 use crate::residual::curve::options::LoopOptions;
 use crate::residual::curve::report::{plot_residuals, table};
 use crate::residual::curve::{prepare, run_loop};

@@ -5,9 +5,10 @@ use std::path::PathBuf;
 
 use crate::commands::fit_cmd::print_table;
 use crate::commands::scenario_args::{FitWindowArg, RunArgs};
-use crate::fit::problem::{FitSeries, ModelKind};
+use crate::fit::problem::FitSeries;
 use crate::fit::{fit, FitOptions};
 use crate::io::write::{write_json, RunDir};
+use crate::lumped::model::ModelKind;
 use crate::outputs::simulate::simulate;
 use crate::outputs::write::write_outputs;
 use crate::studies::compare::FitWindow;

@@ -4,8 +4,8 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use crate::fit::problem::ModelKind;
 use crate::io::write::{write_atomic, write_json};
+use crate::lumped::model::ModelKind;
 use crate::plot::{draw, Chart, Line};
 use crate::residual::effects::Effect;
 use crate::residual::tower::{curve, rows, run_tower_loop, TowerOptions, TowerReport, FEATURES};

@@ -19,10 +19,11 @@ use nalgebra::DMatrix;
 use statrs::distribution::{ContinuousCDF, StudentsT};
 
 use crate::lumped::model::DampingMode;
+pub use crate::lumped::model::ModelKind;
 use crate::units::{INCH, LBF_PER_IN, LB_MASS};
 use crate::{Error, Result};
 use lm::{jacobian, minimize, sse, LmOptions, Problem};
-pub use problem::{FitSeries, LumpedProblem, ModelKind};
+pub use problem::{FitSeries, LumpedProblem};
 pub use report::{Estimate, FitReport, TestError};
 
 /// Search box and options of a fit.

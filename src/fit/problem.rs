@@ -3,6 +3,7 @@
 //! campaign, all tests sharing one parameter set.
 
 use crate::fit::lm::Problem;
+use crate::lumped::model::ModelKind;
 use crate::lumped::model::Phases;
 use crate::lumped::model::{DampingMode, LumpedModel, Spring};
 use crate::lumped::solver::{check_input, check_resolution, simulate_into};
@@ -67,28 +68,6 @@ impl FitSeries {
     }
 }
 
-/// Which lumped model is fitted (also the `--model` / `--fit` value on the command line).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, clap::ValueEnum)]
-#[serde(rename_all = "lowercase")]
-pub enum ModelKind {
-    /// Parameters `[k, zeta]`.
-    #[value(help = "Linear spring-damper (k, c)")]
-    Linear,
-    /// Parameters `[k1, k2, dbot, zeta]`.
-    #[value(help = "Bilinear bottoming spring (k1, k2, Dbot, c)")]
-    Bilinear,
-}
-
-impl ModelKind {
-    /// Name in files and JSON.
-    pub fn name(self) -> &'static str {
-        match self {
-            ModelKind::Linear => "linear",
-            ModelKind::Bilinear => "bilinear",
-        }
-    }
-}
-
 /// The campaign residual problem. Some parameters may be held fixed (`fixed[j] = Some(v)`), which is
 /// how the bottoming distance is profiled.
 pub struct LumpedProblem<'a> {
@@ -132,8 +111,8 @@ impl<'a> LumpedProblem<'a> {
     /// The model for a full parameter vector (unvalidated: the fitter keeps parameters in bounds).
     pub fn model(&self, full: &[f64]) -> LumpedModel {
         let spring = match self.kind {
-            ModelKind::Linear => Spring::Linear { k: full[0] },
-            ModelKind::Bilinear => Spring::Bilinear { k1: full[0], k2: full[1], dbot: full[2] },
+            ModelKind::Linear => Spring::linear(full[0]),
+            ModelKind::Bilinear => Spring::bilinear(full[0], full[1], full[2]),
         };
         let zeta = full[full.len() - 1];
         LumpedModel { mass_kg: self.mass_kg, spring, damping_ratio: zeta, damping: self.damping }

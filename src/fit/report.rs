@@ -4,7 +4,7 @@
 use serde::Serialize;
 use std::collections::BTreeMap;
 
-use crate::fit::problem::ModelKind;
+use crate::lumped::model::ModelKind;
 use crate::lumped::model::{DampingMode, LumpedModel};
 
 /// One estimated parameter.

@@ -165,7 +165,9 @@ impl ForceFunction {
     pub fn eval(&self, x: f64) -> f64 {
         match self {
             ForceFunction::Constant(v) => *v,
-            ForceFunction::Polynomial { coefficients: coeffs, x_min, x_max } => poly(coeffs, x.clamp(*x_min, *x_max)),
+            ForceFunction::Polynomial { coefficients: coeffs, x_min, x_max } => {
+                poly(coeffs, x.clamp(*x_min, *x_max))
+            }
             ForceFunction::Table(XyTable { x: xs, y: ys }) => {
                 let n = xs.len();
                 if x <= xs[0] {

@@ -7,8 +7,10 @@ pub mod exact;
 pub mod model;
 pub mod params;
 pub mod solver;
+pub mod spring_spec;
 
 pub use dri::{dri, multi_axis_dri, Dri, MultiAxisDri};
 pub use model::{DampingMode, LumpedModel, Spring};
-pub use params::{LumpedSpec, SpringSpec};
+pub use params::LumpedSpec;
 pub use solver::{simulate, Response};
+pub use spring_spec::SpringSpec;

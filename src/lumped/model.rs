@@ -38,23 +38,86 @@ impl DampingMode {
     }
 }
 
-/// Validated spring law in SI.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub enum Spring {
-    /// Linear spring of stiffness `k` [N/m].
-    Linear {
-        /// Stiffness [N/m], > 0.
-        k: f64,
-    },
-    /// Bilinear spring: `k1` [N/m] for compression up to `dbot` \[m\], `k2` [N/m] beyond.
-    Bilinear {
-        /// Stiffness before bottoming [N/m], > 0.
-        k1: f64,
-        /// Stiffness after bottoming [N/m], > 0.
-        k2: f64,
-        /// Bottoming distance \[m\], compression from the pre-pulse (t = 0) position, > 0.
-        dbot: f64,
-    },
+/// Which lumped model is fitted (also the `--model` / `--fit` value on the command line).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum ModelKind {
+    /// Parameters `[k, zeta]`.
+    #[value(help = "Linear spring-damper (k, c)")]
+    Linear,
+    /// Parameters `[k1, k2, dbot, zeta]`.
+    #[value(help = "Bilinear bottoming spring (k1, k2, Dbot, c)")]
+    Bilinear,
+}
+
+impl ModelKind {
+    /// Name in files and JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            ModelKind::Linear => "linear",
+            ModelKind::Bilinear => "bilinear",
+        }
+    }
+}
+
+/// Validated spring law in SI: stiffness `k1` [N/m], and for the bilinear spring `k2` [N/m] beyond a
+/// bottoming compression `dbot` \[m\]. Which of the two it is, is [`Spring::kind`]: one enum,
+/// [`ModelKind`], makes that choice everywhere.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Spring {
+    /// Stiffness before bottoming (the linear spring's only stiffness) [N/m], > 0.
+    pub k1: f64,
+    /// The bilinear spring's bottomed phase; `None`: linear.
+    pub bottoming: Option<Bottoming>,
+}
+
+/// The bottomed phase of a bilinear spring.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bottoming {
+    /// Stiffness after bottoming [N/m], > 0.
+    pub k2: f64,
+    /// Bottoming distance \[m\], compression from the pre-pulse (t = 0) position, > 0.
+    pub dbot: f64,
+}
+
+impl Spring {
+    /// A linear spring of stiffness `k` [N/m].
+    pub const fn linear(k: f64) -> Spring {
+        Spring { k1: k, bottoming: None }
+    }
+    /// A bilinear spring: `k1` [N/m] up to a compression `dbot` \[m\], `k2` [N/m] beyond.
+    pub const fn bilinear(k1: f64, k2: f64, dbot: f64) -> Spring {
+        Spring { k1, bottoming: Some(Bottoming { k2, dbot }) }
+    }
+    /// Linear or bilinear.
+    pub fn kind(&self) -> ModelKind {
+        match self.bottoming {
+            None => ModelKind::Linear,
+            Some(_) => ModelKind::Bilinear,
+        }
+    }
+}
+
+/// Written as `{"Linear": {"k": ..}}` or `{"Bilinear": {"k1": .., "k2": .., "dbot": ..}}` (the form the
+/// reports have always had). By hand, because serde derives that form only for an enum.
+impl Serialize for Spring {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStructVariant;
+        match self.bottoming {
+            None => {
+                let mut v = s.serialize_struct_variant("Spring", 0, "Linear", 1)?;
+                v.serialize_field("k", &self.k1)?;
+                v.end()
+            }
+            Some(Bottoming { k2, dbot }) => {
+                let mut v = s.serialize_struct_variant("Spring", 1, "Bilinear", 3)?;
+                v.serialize_field("k1", &self.k1)?;
+                v.serialize_field("k2", &k2)?;
+                v.serialize_field("dbot", &dbot)?;
+                v.end()
+            }
+        }
+    }
 }
 
 /// The validated, immutable lumped model in SI.
@@ -86,11 +149,11 @@ impl Phases {
         let m = model.mass_kg;
         let z = model.damping_ratio;
         match model.spring {
-            Spring::Linear { k } => {
+            Spring { k1: k, bottoming: None } => {
                 let w2 = k / m;
                 Phases { p1: Oscillator { c: 2.0 * z * w2.sqrt(), w2 }, p2: None, dbot: f64::INFINITY }
             }
-            Spring::Bilinear { k1, k2, dbot } => {
+            Spring { k1, bottoming: Some(Bottoming { k2, dbot }) } => {
                 let w21 = k1 / m;
                 let w22 = k2 / m;
                 let c1 = 2.0 * z * w21.sqrt();

@@ -10,45 +10,10 @@
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
-use crate::lumped::model::{DampingMode, LumpedModel, Spring};
+use crate::lumped::model::{Bottoming, DampingMode, LumpedModel, ModelKind, Spring};
+use crate::lumped::spring_spec::SpringSpec;
 use crate::units::{INCH, LBF_PER_IN, LB_MASS};
 use crate::{Error, Result};
-
-/// Spring of the lumped model as written in a parameter file: exactly one unit of each quantity.
-#[derive(Debug, Clone, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub enum SpringSpec {
-    /// Linear spring.
-    Linear {
-        /// Stiffness [lbf/in].
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        k_lb_per_in: Option<f64>,
-        /// Stiffness [N/m].
-        #[serde(default, rename = "k_N_per_m", skip_serializing_if = "Option::is_none")]
-        k_n_per_m: Option<f64>,
-    },
-    /// Bilinear (bottoming) spring.
-    Bilinear {
-        /// Stiffness before bottoming [lbf/in].
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        k1_lb_per_in: Option<f64>,
-        /// Stiffness before bottoming [N/m].
-        #[serde(default, rename = "k1_N_per_m", skip_serializing_if = "Option::is_none")]
-        k1_n_per_m: Option<f64>,
-        /// Stiffness after bottoming [lbf/in].
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        k2_lb_per_in: Option<f64>,
-        /// Stiffness after bottoming [N/m].
-        #[serde(default, rename = "k2_N_per_m", skip_serializing_if = "Option::is_none")]
-        k2_n_per_m: Option<f64>,
-        /// Bottoming distance, compression from the pre-pulse position \[in\].
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        dbot_in: Option<f64>,
-        /// Bottoming distance, compression from the pre-pulse position \[m\].
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        dbot_m: Option<f64>,
-    },
-}
 
 /// A lumped parameter file (RON), e.g. `validation/table2/tower-145lb.ron`.
 #[derive(Debug, Clone, Deserialize, Serialize)]
@@ -114,10 +79,10 @@ impl LumpedModel {
     ) -> Result<Self> {
         positive(src, "mass_kg", mass_kg)?;
         match spring {
-            Spring::Linear { k } => {
+            Spring { k1: k, bottoming: None } => {
                 positive(src, "k_N_per_m", k)?;
             }
-            Spring::Bilinear { k1, k2, dbot } => {
+            Spring { k1, bottoming: Some(Bottoming { k2, dbot }) } => {
                 positive(src, "k1_N_per_m", k1)?;
                 positive(src, "k2_N_per_m", k2)?;
                 positive(src, "dbot_m", dbot)?;
@@ -137,7 +102,7 @@ impl LumpedModel {
         let phases = std::iter::once((ph.p1, 0.0)).chain(ph.p2);
         for (i, (osc, offset)) in phases.enumerate() {
             let k = if i == 0 { "k1_N_per_m" } else { "k2_N_per_m" };
-            let field = if matches!(spring, Spring::Linear { .. }) { "k_N_per_m" } else { k };
+            let field = if matches!(spring, Spring { bottoming: None, .. }) { "k_N_per_m" } else { k };
             if !(osc.w2.is_finite() && osc.w2 > 0.0) {
                 return Err(Error::invalid(
                     src,
@@ -173,19 +138,30 @@ impl LumpedModel {
     pub fn from_spec(src: &str, spec: &LumpedSpec) -> Result<Self> {
         let (mass, mfield) = one_of(src, "weight_lb", spec.weight_lb, "mass_kg", spec.mass_kg, LB_MASS)?;
         positive(src, &mfield, mass)?;
-        let spring = match &spec.spring {
-            SpringSpec::Linear { k_lb_per_in, k_n_per_m } => {
+        let s = &spec.spring;
+        let own = SpringSpec::fields(s.kind);
+        if let Some((field, _)) = s.given().into_iter().find(|(f, _)| !own.contains(f)) {
+            return Err(Error::invalid(
+                src,
+                format!("spring.{field}"),
+                format!("not a field of a {} spring (its fields: {})", s.kind.name(), own.join(", ")),
+            ));
+        }
+        let spring = match s.kind {
+            ModelKind::Linear => {
                 let (k, f) = one_of(
                     src,
                     "spring.k_lb_per_in",
-                    *k_lb_per_in,
+                    s.k_lb_per_in,
                     "spring.k_N_per_m",
-                    *k_n_per_m,
+                    s.k_n_per_m,
                     LBF_PER_IN,
                 )?;
-                Spring::Linear { k: positive(src, &f, k)? }
+                Spring::linear(positive(src, &f, k)?)
             }
-            SpringSpec::Bilinear { k1_lb_per_in, k1_n_per_m, k2_lb_per_in, k2_n_per_m, dbot_in, dbot_m } => {
+            ModelKind::Bilinear => {
+                let (k1_lb_per_in, k1_n_per_m, k2_lb_per_in, k2_n_per_m, dbot_in, dbot_m) =
+                    (&s.k1_lb_per_in, &s.k1_n_per_m, &s.k2_lb_per_in, &s.k2_n_per_m, &s.dbot_in, &s.dbot_m);
                 let (k1, f1) = one_of(
                     src,
                     "spring.k1_lb_per_in",
@@ -203,11 +179,7 @@ impl LumpedModel {
                     LBF_PER_IN,
                 )?;
                 let (d, f3) = one_of(src, "spring.dbot_in", *dbot_in, "spring.dbot_m", *dbot_m, INCH)?;
-                Spring::Bilinear {
-                    k1: positive(src, &f1, k1)?,
-                    k2: positive(src, &f2, k2)?,
-                    dbot: positive(src, &f3, d)?,
-                }
+                Spring::bilinear(positive(src, &f1, k1)?, positive(src, &f2, k2)?, positive(src, &f3, d)?)
             }
         };
         LumpedModel::new(src, mass, spring, spec.damping_ratio, spec.damping)
@@ -228,14 +200,14 @@ impl LumpedModel {
     /// The spec (SI fields) of this model, for writing a parameter file.
     pub fn to_spec(&self, name: &str, source: &str) -> LumpedSpec {
         let spring = match self.spring {
-            Spring::Linear { k } => SpringSpec::Linear { k_lb_per_in: None, k_n_per_m: Some(k) },
-            Spring::Bilinear { k1, k2, dbot } => SpringSpec::Bilinear {
-                k1_lb_per_in: None,
+            Spring { k1: k, bottoming: None } => {
+                SpringSpec { k_n_per_m: Some(k), ..SpringSpec::empty(ModelKind::Linear) }
+            }
+            Spring { k1, bottoming: Some(Bottoming { k2, dbot }) } => SpringSpec {
                 k1_n_per_m: Some(k1),
-                k2_lb_per_in: None,
                 k2_n_per_m: Some(k2),
-                dbot_in: None,
                 dbot_m: Some(dbot),
+                ..SpringSpec::empty(ModelKind::Bilinear)
             },
         };
         LumpedSpec {
@@ -252,8 +224,8 @@ impl LumpedModel {
     /// Natural frequency of the first (pre-bottoming) phase [rad/s].
     pub fn omega1(&self) -> f64 {
         match self.spring {
-            Spring::Linear { k } => (k / self.mass_kg).sqrt(),
-            Spring::Bilinear { k1, .. } => (k1 / self.mass_kg).sqrt(),
+            Spring { k1: k, bottoming: None } => (k / self.mass_kg).sqrt(),
+            Spring { k1, bottoming: Some(_) } => (k1 / self.mass_kg).sqrt(),
         }
     }
 }

@@ -8,10 +8,10 @@ use std::collections::BTreeSet;
 use serde::Serialize;
 
 use crate::model::body::Seat;
-use crate::spec::seat::ContactLaw;
 use crate::model::role::plane_roles;
 use crate::model::seat_params::seat_geometry;
 use crate::spec::choice::PlaneOwner;
+use crate::spec::seat::ContactLaw;
 use crate::units::INCH;
 
 /// One plane.

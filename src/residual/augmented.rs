@@ -18,7 +18,7 @@
 //! crossing rather than round-off).
 
 use crate::lumped::model::Phases;
-use crate::lumped::model::{DampingMode, LumpedModel, Spring};
+use crate::lumped::model::{Bottoming, DampingMode, LumpedModel, Spring};
 use crate::lumped::solver::simulate_into as simulate_exact;
 use crate::residual::effects::{Effect, COULOMB_VEPS, STIFFENING_DREF_M};
 
@@ -102,8 +102,8 @@ impl AugmentedModel {
     /// of the model's spring, for the noise model's trajectory kernel.
     pub fn effective_base(&self) -> LumpedModel {
         match (self.base.spring, self.phys.bottoming) {
-            (Spring::Linear { k }, Some((dk, dbot))) => {
-                LumpedModel { spring: Spring::Bilinear { k1: k, k2: k * (1.0 + dk), dbot }, ..self.base }
+            (Spring { k1: k, bottoming: None }, Some((dk, dbot))) => {
+                LumpedModel { spring: Spring::bilinear(k, k * (1.0 + dk), dbot), ..self.base }
             }
             _ => self.base,
         }
@@ -113,7 +113,7 @@ impl AugmentedModel {
         let m = self.base.mass_kg;
         let z = self.base.damping_ratio;
         match self.effective_base().spring {
-            Spring::Linear { k } => {
+            Spring { k1: k, bottoming: None } => {
                 let w2 = k / m;
                 Coef {
                     w21: w2,
@@ -123,7 +123,7 @@ impl AugmentedModel {
                     dbot: f64::INFINITY,
                 }
             }
-            Spring::Bilinear { k1, k2, dbot } => {
+            Spring { k1, bottoming: Some(Bottoming { k2, dbot }) } => {
                 let (w21, w22) = (k1 / m, k2 / m);
                 let c1 = 2.0 * z * w21.sqrt();
                 let c2 = match self.base.damping {

@@ -6,7 +6,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::fit::problem::ModelKind;
+use crate::lumped::model::ModelKind;
 use crate::residual::augmented::AugmentedModel;
 use crate::residual::curve::campaign::Prepared;
 use crate::residual::curve::options::LoopOptions;

@@ -94,13 +94,13 @@ impl Effect {
 
     /// The library for a declared model of kind `kind`: every effect, `bottoming` only for a linear
     /// baseline (a bilinear model has its kink already).
-    pub fn library(kind: crate::fit::problem::ModelKind) -> Vec<Effect> {
+    pub fn library(kind: crate::lumped::model::ModelKind) -> Vec<Effect> {
         Effect::ALL.iter().copied().filter(|e| e.applies_to(kind)).collect()
     }
 
     /// True when the effect is a candidate for a declared model of kind `kind`.
-    pub fn applies_to(self, kind: crate::fit::problem::ModelKind) -> bool {
-        self != Effect::Bottoming || kind == crate::fit::problem::ModelKind::Linear
+    pub fn applies_to(self, kind: crate::lumped::model::ModelKind) -> bool {
+        self != Effect::Bottoming || kind == crate::lumped::model::ModelKind::Linear
     }
 
     /// JSON / CLI name.

@@ -108,7 +108,7 @@ pub struct Truth {
 pub fn truth_model(weight_lb: f64) -> LumpedModel {
     LumpedModel {
         mass_kg: weight_lb * LB_MASS,
-        spring: Spring::Bilinear { k1: 1000.0 * LBF_PER_IN, k2: 2000.0 * LBF_PER_IN, dbot: 0.75 * INCH },
+        spring: Spring::bilinear(1000.0 * LBF_PER_IN, 2000.0 * LBF_PER_IN, 0.75 * INCH),
         damping_ratio: 0.3,
         damping: DampingMode::RatioEachPhase,
     }

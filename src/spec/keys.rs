@@ -132,14 +132,19 @@ impl Key {
                     Err(bad(format!("{key}: `{v}` is not finite")))
                 }
             }
-            Kind::Flag => {
-                v.parse().map(|flag| Value { flag, ..Value::of(self.kind) }).map_err(|_| bad(format!("{key}: `{v}` (use true or false)")))
-            }
-            Kind::Choice(words) => words.iter().position(|w| *w == v).map(|whole| Value { whole, ..Value::of(self.kind) }).ok_or_else(|| {
-                let hint =
-                    if self.name == "pulse" { "; CSV and tower pulses have their own flags" } else { "" };
-                bad(format!("{key}: `{v}` (use {}{hint})", words.join(" or ")))
-            }),
+            Kind::Flag => v
+                .parse()
+                .map(|flag| Value { flag, ..Value::of(self.kind) })
+                .map_err(|_| bad(format!("{key}: `{v}` (use true or false)"))),
+            Kind::Choice(words) => words
+                .iter()
+                .position(|w| *w == v)
+                .map(|whole| Value { whole, ..Value::of(self.kind) })
+                .ok_or_else(|| {
+                    let hint =
+                        if self.name == "pulse" { "; CSV and tower pulses have their own flags" } else { "" };
+                    bad(format!("{key}: `{v}` (use {}{hint})", words.join(" or ")))
+                }),
             Kind::Count => v
                 .parse()
                 .ok()

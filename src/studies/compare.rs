@@ -14,15 +14,16 @@
 
 use serde::Serialize;
 
-use crate::fit::problem::{FitSeries, ModelKind};
+use crate::fit::problem::FitSeries;
 use crate::fit::report::FitReport;
 use crate::fit::{fit, FitOptions};
-use crate::lumped::model::{LumpedModel, Spring};
+use crate::lumped::model::ModelKind;
+use crate::lumped::model::{Bottoming, LumpedModel, Spring};
 use crate::lumped::solver::simulate as lumped_simulate;
-use crate::spec::pulse::Pulse;
 use crate::outputs::simulation::Simulation;
 use crate::paper::data::table2;
 use crate::scenario::build::Scenario;
+use crate::spec::pulse::Pulse;
 use crate::spec::scenario::PulseChoice;
 use crate::units::{INCH, LBF_PER_IN};
 use crate::{Error, Result};
@@ -165,8 +166,10 @@ fn error_row(
         (curve[r.clone()].iter().zip(&mb[r]).map(|(a, b)| (a - b).powi(2)).sum::<f64>() / n).sqrt()
     };
     let (k1, k2, dbot) = match m.spring {
-        Spring::Linear { k } => (k, None, None),
-        Spring::Bilinear { k1, k2, dbot } => (k1, Some(k2 / LBF_PER_IN), Some(dbot / INCH)),
+        Spring { k1: k, bottoming: None } => (k, None, None),
+        Spring { k1, bottoming: Some(Bottoming { k2, dbot }) } => {
+            (k1, Some(k2 / LBF_PER_IN), Some(dbot / INCH))
+        }
     };
     ModelError {
         model,

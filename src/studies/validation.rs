@@ -8,9 +8,10 @@ use std::path::Path;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::fit::problem::{FitSeries, ModelKind};
+use crate::fit::problem::FitSeries;
 use crate::fit::{fit, FitOptions};
 use crate::io::write::{write_atomic, write_json};
+use crate::lumped::model::ModelKind;
 use crate::outputs::simulate::simulate;
 use crate::paper::data::table1;
 use crate::plot::{draw, Chart, Line};

@@ -65,8 +65,8 @@ pub fn draw_summary(summary: &str, path: &Path) -> Result<()> {
     // Table 2's human rows (the paper's fits to its subjects) as reference levels
     for (i, c) in table2()?.into_iter().filter(|c| c.human).enumerate() {
         let k = match c.bilinear.spring {
-            Spring::Bilinear { k1, .. } => k1,
-            Spring::Linear { k } => k,
+            Spring { k1, bottoming: Some(_) } => k1,
+            Spring { k1: k, bottoming: None } => k,
         };
         stiffness.push(Line::new(
             format!("Table 2 {} bilinear k1", c.id),

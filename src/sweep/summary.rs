@@ -5,9 +5,10 @@
 
 use nalgebra::Vector3;
 
-use crate::fit::problem::{FitSeries, ModelKind};
+use crate::fit::problem::FitSeries;
 use crate::fit::report::FitReport;
 use crate::fit::{fit, FitOptions};
+use crate::lumped::model::ModelKind;
 use crate::outputs::simulate::peak;
 use crate::outputs::simulation::Simulation;
 use crate::studies::compare::FitWindow;

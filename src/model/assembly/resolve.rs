@@ -6,10 +6,10 @@ use std::collections::HashMap;
 use nalgebra::Vector3;
 
 use crate::forces::joint::ElasticLaw;
-use crate::model::assembly::desc::{AssemblyDesc, BeltPointDesc, BodyDesc, JointDesc};
 use crate::model::assembly::desc::WindBlockerDesc;
-use crate::model::body::WindLaw;
+use crate::model::assembly::desc::{AssemblyDesc, BeltPointDesc, BodyDesc, JointDesc};
 use crate::model::assembly::{Assembly, ResolvedBeltPoint, ResolvedJoint, ResolvedWind, JOINT_GAP_TOL};
+use crate::model::body::WindLaw;
 use crate::spec::choice::WindMethod;
 use crate::{Error, Result};
 
@@ -275,10 +275,11 @@ fn validate_body(b: &BodyDesc) -> std::result::Result<(), String> {
 fn validate_resistance(jd: &JointDesc) -> std::result::Result<(), String> {
     match (&jd.pin_axis, jd.resistance.as_ref().map(|r| &r.kind)) {
         (_, None) | (None, Some(ElasticLaw::Ball { .. } | ElasticLaw::BallTable { .. })) => Ok(()),
-        (
-            Some(axis),
-            Some(ElasticLaw::Pin { axis: ra, .. } | ElasticLaw::PinTable { axis: ra, .. }),
-        ) if (axis.into_inner() - ra.into_inner()).norm() < 1e-9 => Ok(()),
+        (Some(axis), Some(ElasticLaw::Pin { axis: ra, .. } | ElasticLaw::PinTable { axis: ra, .. }))
+            if (axis.into_inner() - ra.into_inner()).norm() < 1e-9 =>
+        {
+            Ok(())
+        }
         (Some(_), Some(ElasticLaw::Pin { .. } | ElasticLaw::PinTable { .. })) => {
             Err(format!("joint `{}`: resistance pin axis differs from the joint's axis", jd.name))
         }

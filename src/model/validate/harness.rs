@@ -63,7 +63,13 @@ pub(super) fn harness(
                     ctx.err(format!("{pp}surface"), "a point on the seat is a bare anchor: write `Point`")
                 );
             }
-            points.push(BeltPoint { segment, friction, friction_function, on_ellipsoid, location_m: vec3(loc.si) });
+            points.push(BeltPoint {
+                segment,
+                friction,
+                friction_function,
+                on_ellipsoid,
+                location_m: vec3(loc.si),
+            });
         }
         belts.push(Belt {
             name: belt.name.clone(),

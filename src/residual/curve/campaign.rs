@@ -6,7 +6,7 @@ use nalgebra::{DMatrix, DVector};
 use rayon::prelude::*;
 
 use crate::fit::lm::{jacobian, minimize, LmOptions, Problem};
-use crate::fit::problem::ModelKind;
+use crate::lumped::model::ModelKind;
 use crate::lumped::model::Phases;
 use crate::lumped::model::{DampingMode, LumpedModel, Spring};
 use crate::residual::augmented::{AugmentedModel, PhysParams};
@@ -240,8 +240,8 @@ impl Spec {
     /// The augmented model at LM parameters `p`.
     pub fn model(&self, p: &[f64]) -> AugmentedModel {
         let (spring, z) = match self.kind {
-            ModelKind::Linear => (Spring::Linear { k: p[0] }, p[1]),
-            ModelKind::Bilinear => (Spring::Bilinear { k1: p[0], k2: p[1], dbot: p[2] }, p[3]),
+            ModelKind::Linear => (Spring::linear(p[0]), p[1]),
+            ModelKind::Bilinear => (Spring::bilinear(p[0], p[1], p[2]), p[3]),
         };
         let base = LumpedModel { mass_kg: self.mass_kg, spring, damping_ratio: z, damping: self.damping };
         let mut phys = PhysParams::default();

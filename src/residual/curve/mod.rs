@@ -29,7 +29,7 @@ use summary::{dmax_of, full_uses, parameters, summary};
 
 use crate::fit::problem::FitSeries;
 use crate::fit::{fit, FitOptions};
-use crate::lumped::model::Spring;
+use crate::lumped::model::{Bottoming, Spring};
 use crate::residual::augmented::AugmentedModel;
 use crate::residual::select::driver::{forward_select, DriverOptions, HeldoutBudget, RecordOrder};
 use crate::residual::select::verdict::Verdict;
@@ -53,8 +53,8 @@ pub fn run_loop(mut tests: Vec<Prepared>, mass_kg: f64, o: &LoopOptions) -> Resu
     let ols = fit(&series, mass_kg, o.kind, &FitOptions { damping: o.damping, ..FitOptions::default() })?;
     let m = ols.fitted;
     let start: Vec<f64> = match m.spring {
-        Spring::Linear { k } => vec![k, m.damping_ratio],
-        Spring::Bilinear { k1, k2, dbot } => vec![k1, k2, dbot, m.damping_ratio],
+        Spring { k1: k, bottoming: None } => vec![k, m.damping_ratio],
+        Spring { k1, bottoming: Some(Bottoming { k2, dbot }) } => vec![k1, k2, dbot, m.damping_ratio],
     };
     let w1 = m.omega1();
     let mut whitener = AugmentedModel::plain(m);

@@ -1,7 +1,7 @@
 //! Options of the curve loop.
 
-use crate::fit::problem::ModelKind;
 use crate::lumped::model::DampingMode;
+use crate::lumped::model::ModelKind;
 use crate::residual::curve::campaign::SeatKernel;
 use crate::residual::effects::Effect;
 use crate::residual::gates::GateConfig;

@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use crate::fit::problem::ModelKind;
+use crate::lumped::model::ModelKind;
 use crate::residual::curve::campaign::{
     plain_residual, std_errors, GlsProblem, HeldOut, Prepared, SpecFit, Use,
 };

@@ -2,8 +2,8 @@
 
 use serde::Serialize;
 
-use crate::fit::problem::ModelKind;
 use crate::lumped::model::LumpedModel;
+use crate::lumped::model::ModelKind;
 use crate::paper::data::{table1, table2};
 use crate::residual::effects::Effect;
 use crate::residual::gates::GateConfig;

@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-use crate::lumped::model::Spring;
+use crate::lumped::model::{Bottoming, Spring};
 use crate::residual::augmented::{AugmentedModel, PhysParams};
 use crate::residual::effects::Effect;
 use crate::residual::select::layout::{BlockOwner, ParamLayout};
@@ -121,12 +121,11 @@ impl TowerSpec {
         let factor = |j: usize| f.get(j).copied().unwrap_or(1.0);
         if !f.is_empty() {
             match base.spring {
-                Spring::Bilinear { k1, k2, dbot } => {
-                    base.spring =
-                        Spring::Bilinear { k1: k1 * factor(0), k2: k2 * factor(1), dbot: dbot * factor(2) }
+                Spring { k1, bottoming: Some(Bottoming { k2, dbot }) } => {
+                    base.spring = Spring::bilinear(k1 * factor(0), k2 * factor(1), dbot * factor(2))
                 }
                 // a linear set has one stiffness: the k2 and Dbot factors do not enter
-                Spring::Linear { k } => base.spring = Spring::Linear { k: k * factor(0) },
+                Spring { k1: k, bottoming: None } => base.spring = Spring::linear(k * factor(0)),
             }
             base.damping_ratio *= factor(3);
         }

@@ -5,9 +5,9 @@ use nalgebra::Vector3;
 
 use crate::io::testdata::read_pulse_from_trigger;
 use crate::model::body::Seat;
-use crate::spec::pulse::Pulse;
 use crate::model::seat_motion::LinearFrame;
 use crate::model::seat_motion::SeatMotion;
+use crate::spec::pulse::Pulse;
 use crate::spec::pulse::{MotionReferenceSpec, TableInterpolationSpec};
 use crate::spec::scenario::{CardCReading, PulseChoice, ScenarioSpec};
 use crate::{Error, Result};
