@@ -224,15 +224,17 @@ fn seat_check_refuses_what_a_run_refuses_naming_file_and_contact() {
     let dir = std::env::temp_dir().join(format!("egress-seat-check-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let tower = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/seats/tower.ron")).unwrap();
+    // A one-point table is refused when the file is validated, naming the function (it cannot be a
+    // force function); a negative friction constant when the contact using it is built, naming it.
     let cases = [
         (
             "Table([(0.0, 0.0), (1.0, 60.0), (2.0, 200.0), (3.0, 800.0), (4.0, 2000.0)])",
             "Table([(0.0, 0.0)])",
-            "`SEAT CUSHION`",
+            ["functions[0].form", "`SEAT CUSHION`"],
         ),
-        ("form: Constant(0.5), d4: 1.0", "form: Constant(-0.5), d4: 1.0", "friction"),
+        ("form: Constant(0.5), d4: 1.0", "form: Constant(-0.5), d4: 1.0", ["plane_contacts LT", "friction"]),
     ];
-    for (k, (from, to, needle)) in cases.iter().enumerate() {
+    for (k, (from, to, needles)) in cases.iter().enumerate() {
         assert!(tower.contains(from), "seats/tower.ron changed: update this test");
         let file = dir.join(format!("bad{k}.ron"));
         std::fs::write(&file, tower.replacen(from, to, 1)).unwrap();
@@ -243,7 +245,7 @@ fn seat_check_refuses_what_a_run_refuses_naming_file_and_contact() {
             let out = std::process::Command::new(env!("CARGO_BIN_EXE_egress")).args(cmd).output().unwrap();
             let err = String::from_utf8_lossy(&out.stderr);
             assert_eq!(out.status.code(), Some(2), "{cmd:?}: {err}");
-            for n in [file.to_str().unwrap(), "plane_contacts LT", needle] {
+            for n in [file.to_str().unwrap(), needles[0], needles[1]] {
                 assert!(err.contains(n), "{cmd:?}: `{n}` missing in {err}");
             }
         }

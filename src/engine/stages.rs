@@ -17,12 +17,13 @@ use crate::forces::wind::{area_load, grid_load, velocity_pressure_ground};
 use crate::model::assembly::desc::EdgeRule;
 use crate::model::assembly::desc::WindBlockerDesc;
 use crate::model::assembly::{Assembly, ResolvedBeltPoint};
-use crate::model::body::WindLaw;
+use crate::model::body::{PressureTable, VelocityPressure};
 use crate::model::ground::GroundFrame;
 use crate::model::seat_motion::SeatState;
 use crate::numerics::interp::interpolate_vec3;
 use crate::spec::choice::PlaneOwner;
 use crate::spec::choice::WindMethod;
+use crate::spec::seat::WindLaw;
 use crate::{Error, Result};
 
 /// One named stage of a step.
@@ -321,11 +322,11 @@ fn wind_loads(a: &Assembly, s: &mut State) {
     pressure.clear();
     pressure.extend(d.wind_pressures.iter().zip(a.wind_sources()).map(|(p, src)| {
         let p_ground = match p {
-            WindLaw::Velocity { density_kg_m3, .. } => {
+            WindLaw::Velocity(VelocityPressure { density_kg_m3, .. }) => {
                 let v = src.map_or(s.seat.velocity, |b| s.bodies[b].velocity);
                 velocity_pressure_ground(&d.ground.air_velocity_ground(&v), *density_kg_m3, 1.0)
             }
-            WindLaw::Table { time_s, pressure_ground_pa } => {
+            WindLaw::Table(PressureTable { time_s, pressure_ground_pa }) => {
                 interpolate_vec3(time_s, pressure_ground_pa, s.t)
             }
         };

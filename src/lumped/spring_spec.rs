@@ -12,6 +12,7 @@ use serde::de::{self, EnumAccess, MapAccess, VariantAccess, Visitor};
 use serde::ser::SerializeStructVariant;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+use crate::io::ron::Ident;
 use crate::lumped::model::ModelKind;
 
 /// Spring of the lumped model as written in a parameter file: its kind and its values, exactly one
@@ -117,7 +118,7 @@ impl<'de> Visitor<'de> for KindVisitor {
         f.write_str("enum SpringSpec")
     }
     fn visit_enum<A: EnumAccess<'de>>(self, data: A) -> std::result::Result<SpringSpec, A::Error> {
-        let (name, variant): (String, _) = data.variant()?;
+        let (Ident(name), variant) = data.variant()?;
         let kind = match name.as_str() {
             "Linear" => ModelKind::Linear,
             "Bilinear" => ModelKind::Bilinear,
@@ -140,7 +141,7 @@ impl<'de> Visitor<'de> for FieldsVisitor {
     fn visit_map<M: MapAccess<'de>>(self, mut map: M) -> std::result::Result<SpringSpec, M::Error> {
         let fields = SpringSpec::fields(self.0);
         let mut spec = SpringSpec::empty(self.0);
-        while let Some(key) = map.next_key::<String>()? {
+        while let Some(Ident(key)) = map.next_key()? {
             let Some(&field) = fields.iter().find(|f| **f == key) else {
                 return Err(de::Error::unknown_field(&key, fields));
             };

@@ -8,7 +8,7 @@ use crate::model::pulse::{ParametricPulse, TablePulse};
 use crate::spec::choice::JointKind;
 use crate::spec::choice::PlaneOwner;
 use crate::spec::pulse::Pulse;
-use crate::spec::seat::ContactLaw;
+use crate::spec::seat::{ContactLaw, WindLaw};
 use crate::{Error, Result};
 
 /// A validated occupant: segments, joints forming a tree rooted at `LT`, initial posture.
@@ -236,8 +236,8 @@ impl Seat {
                 std::iter::once(a.segment.as_str()).chain(a.blockers.iter().map(|b| b.0.as_str()))
             }));
             v.extend(w.pressures.iter().filter_map(|p| match &p.law {
-                WindLaw::Velocity { source, .. } => source.as_deref(),
-                WindLaw::Table { .. } => None,
+                WindLaw::Velocity(v) => v.source.as_deref(),
+                WindLaw::Table(_) => None,
             }));
         }
         v.sort_unstable();
@@ -479,28 +479,31 @@ pub struct WindPressure {
     /// Deck title.
     pub name: String,
     /// The law.
-    pub law: WindLaw,
+    pub law: WindLaw<VelocityPressure, PressureTable>,
 }
 
-/// A wind pressure law (ATB card E.6), as the seat holds it and the engine reads it
-/// ([`crate::model::assembly::desc::AssemblyDesc::wind_pressures`]); see [`crate::forces::wind`].
+/// The velocity mode of a wind pressure law (ATB card E.6), in SI: per ground-axes component
+/// `-sign(V_i) Cd rho V_i^2 / 2`, with `V` the velocity of the seat's C.G. (`source: None`) or of
+/// segment `source`'s C.G. relative to the ground. The law is a
+/// [`WindLaw<VelocityPressure, PressureTable>`](crate::spec::seat::WindLaw), as the seat holds it and
+/// the engine reads it ([`crate::model::assembly::desc::AssemblyDesc::wind_pressures`]); see
+/// [`crate::forces::wind`].
 #[derive(Debug, Clone, PartialEq)]
-pub enum WindLaw {
-    /// Velocity mode: per ground-axes component `-sign(V_i) Cd rho V_i^2 / 2`, with `V` the velocity
-    /// of the seat's C.G. (`source: None`) or of segment `source`'s C.G. relative to the ground.
-    Velocity {
-        /// Air density `gamma p_abs / c^2` [kg/m^3], > 0.
-        density_kg_m3: f64,
-        /// Segment whose C.G. velocity makes the wind; `None`: the seat.
-        source: Option<String>,
-    },
-    /// Table mode: pressure \[Pa\] in the ground's axes against time \[s\] (linear, held at the ends).
-    Table {
-        /// Times \[s\], strictly increasing.
-        time_s: Vec<f64>,
-        /// Pressure vectors \[Pa\], ground axes.
-        pressure_ground_pa: Vec<Vector3<f64>>,
-    },
+pub struct VelocityPressure {
+    /// Air density `gamma p_abs / c^2` [kg/m^3], > 0.
+    pub density_kg_m3: f64,
+    /// Segment whose C.G. velocity makes the wind; `None`: the seat.
+    pub source: Option<String>,
+}
+
+/// The table mode of a wind pressure law: pressure \[Pa\] in the ground's axes against time \[s\]
+/// (linear, held at the ends).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PressureTable {
+    /// Times \[s\], strictly increasing.
+    pub time_s: Vec<f64>,
+    /// Pressure vectors \[Pa\], ground axes.
+    pub pressure_ground_pa: Vec<Vector3<f64>>,
 }
 
 /// One wind allocation.

@@ -16,3 +16,4 @@ pub mod occupant;
 pub mod pulse;
 pub mod scenario;
 pub mod seat;
+pub mod wind_law;

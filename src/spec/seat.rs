@@ -331,33 +331,56 @@ pub struct WindPressureSpec {
     pub law: WindLawSpec,
 }
 
-/// How a wind pressure is computed.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub enum WindLawSpec {
-    /// E.6 velocity mode: per ground-axes component, `p_i = -sign(V_i) Cd gamma p_abs V_i^2 / (2 c^2)`,
-    /// with `V` the velocity of `velocity_segment`'s C.G. relative to still air (the ground).
-    Velocity {
-        /// Specific-heat ratio gamma [-].
-        specific_heat_ratio: f64,
-        /// Speed of sound c [in/s].
-        sound_speed_in_s: Option<f64>,
-        /// Speed of sound c [m/s].
-        sound_speed_m_s: Option<f64>,
-        /// Absolute air pressure \[psi\].
-        pressure_psi: Option<f64>,
-        /// Absolute air pressure \[Pa\].
-        pressure_pa: Option<f64>,
-        /// Segment whose velocity makes the wind (the seat's name or an occupant segment).
-        velocity_segment: String,
-    },
-    /// E.6 table mode: pressure components in the ground's axes against time, linear between rows,
-    /// held beyond the last row.
-    Table {
-        /// Rows `(t [s], px, py, pz [psi])`.
-        rows_s_psi: Option<Vec<[f64; 4]>>,
-        /// Rows `(t [s], px, py, pz [Pa])`.
-        rows_s_pa: Option<Vec<[f64; 4]>>,
-    },
+/// How a wind pressure is computed (ATB card E.6): from a segment's velocity, or from a time table.
+/// One enum for both stages: the seat file's [`WindLawSpec`] (the file's units) and the model's
+/// `WindLaw<VelocityPressure, PressureTable>` ([`crate::model::body`], SI, validated). The file form,
+/// `Velocity(specific_heat_ratio: .., ..)` and `Table(rows_s_psi: ..)`, is read and written by
+/// [`crate::spec::wind_law`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum WindLaw<V, T> {
+    /// E.6 velocity mode.
+    Velocity(V),
+    /// E.6 table mode.
+    Table(T),
+}
+
+/// A wind pressure law as a seat file writes it.
+pub type WindLawSpec = WindLaw<VelocityPressureSpec, PressureTableSpec>;
+
+/// E.6 velocity mode: per ground-axes component, `p_i = -sign(V_i) Cd gamma p_abs V_i^2 / (2 c^2)`,
+/// with `V` the velocity of `velocity_segment`'s C.G. relative to still air (the ground).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VelocityPressureSpec {
+    /// Specific-heat ratio gamma [-].
+    pub specific_heat_ratio: f64,
+    /// Speed of sound c [in/s].
+    #[serde(default)]
+    pub sound_speed_in_s: Option<f64>,
+    /// Speed of sound c [m/s].
+    #[serde(default)]
+    pub sound_speed_m_s: Option<f64>,
+    /// Absolute air pressure \[psi\].
+    #[serde(default)]
+    pub pressure_psi: Option<f64>,
+    /// Absolute air pressure \[Pa\].
+    #[serde(default)]
+    pub pressure_pa: Option<f64>,
+    /// Segment whose velocity makes the wind (the seat's name or an occupant segment).
+    pub velocity_segment: String,
+}
+
+/// E.6 table mode: pressure components in the ground's axes against time, linear between rows,
+/// held beyond the last row.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PressureTableSpec {
+    /// Rows `(t [s], px, py, pz [psi])`.
+    #[serde(default)]
+    pub rows_s_psi: Option<Vec<[f64; 4]>>,
+    /// Rows `(t [s], px, py, pz [Pa])`.
+    #[serde(default)]
+    pub rows_s_pa: Option<Vec<[f64; 4]>>,
 }
 
 /// One wind allocation (cards F.7.b and F.7.c).

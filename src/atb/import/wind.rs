@@ -5,7 +5,10 @@ use super::fields::{count, id, refuse};
 use super::reader::Reader;
 use crate::atb::origin::{self as o, Place};
 use crate::spec::choice::{PlaneOwner, WindMethod};
-use crate::spec::seat::{WindAllocationSpec, WindBlockerSpec, WindLawSpec, WindPressureSpec};
+use crate::spec::seat::{
+    PressureTableSpec, VelocityPressureSpec, WindAllocationSpec, WindBlockerSpec, WindLawSpec,
+    WindPressureSpec,
+};
 use crate::Result;
 
 impl Reader<'_> {
@@ -31,14 +34,14 @@ impl Reader<'_> {
                 ));
             }
             let law = if b.f64(0, "specific heats")? != 0.0 {
-                WindLawSpec::Velocity {
+                WindLawSpec::Velocity(VelocityPressureSpec {
                     specific_heat_ratio: b.f64(0, "specific heats")?,
                     sound_speed_in_s: Some(b.f64(1, "sound speed")?),
                     sound_speed_m_s: None,
                     pressure_psi: Some(b.f64(2, "absolute pressure")?),
                     pressure_pa: None,
                     velocity_segment: self.body_name(&b, 3, count(&b, 3, "velocity segment")?)?,
-                }
+                })
             } else {
                 let c = self.cur.card("E.6.c")?;
                 let n = count(&c, 0, "number of time points")?;
@@ -64,7 +67,7 @@ impl Reader<'_> {
                         ])
                     })
                     .collect::<Result<Vec<_>>>()?;
-                WindLawSpec::Table { rows_s_psi: Some(rows), rows_s_pa: None }
+                WindLawSpec::Table(PressureTableSpec { rows_s_psi: Some(rows), rows_s_pa: None })
             };
             out.push(WindPressureSpec { id: id(&a, 0, "function id")?, name: a.text(1, "title")?, law });
         }

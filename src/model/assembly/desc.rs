@@ -8,11 +8,12 @@ use crate::forces::belt::BeltLaw;
 use crate::forces::contact::{ForceLaw, Friction};
 use crate::forces::ellipsoid::ContactPlane;
 use crate::forces::joint::ResistanceLaw;
-use crate::model::body::WindLaw;
+use crate::model::body::{PressureTable, VelocityPressure};
 use crate::model::ground::GroundFrame;
 use crate::model::seat_motion::SeatMotion;
 use crate::spec::choice::PlaneOwner;
 use crate::spec::choice::WindMethod;
+use crate::spec::seat::WindLaw;
 
 /// A contact ellipsoid fixed in a body.
 ///
@@ -220,7 +221,7 @@ pub struct AssemblyDesc {
     /// The engine frame relative to the ground frame (still air).
     pub ground: GroundFrame,
     /// Wind pressure laws, referred to by index from `wind`.
-    pub wind_pressures: Vec<WindLaw>,
+    pub wind_pressures: Vec<WindLaw<VelocityPressure, PressureTable>>,
     /// Wind allocations (applied from t = 0 on; none during the settle).
     pub wind: Vec<WindDesc>,
 }

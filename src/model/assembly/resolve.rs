@@ -9,8 +9,9 @@ use crate::forces::joint::ElasticLaw;
 use crate::model::assembly::desc::WindBlockerDesc;
 use crate::model::assembly::desc::{AssemblyDesc, BeltPointDesc, BodyDesc, JointDesc};
 use crate::model::assembly::{Assembly, ResolvedBeltPoint, ResolvedJoint, ResolvedWind, JOINT_GAP_TOL};
-use crate::model::body::WindLaw;
+use crate::model::body::{PressureTable, VelocityPressure};
 use crate::spec::choice::WindMethod;
+use crate::spec::seat::WindLaw;
 use crate::{Error, Result};
 
 fn index_of<'a>(names: impl Iterator<Item = &'a str>) -> HashMap<&'a str, usize> {
@@ -177,7 +178,7 @@ impl Assembly {
         let mut wind_sources = Vec::with_capacity(desc.wind_pressures.len());
         for (k, p) in desc.wind_pressures.iter().enumerate() {
             wind_sources.push(match p {
-                WindLaw::Velocity { density_kg_m3, source } => {
+                WindLaw::Velocity(VelocityPressure { density_kg_m3, source }) => {
                     if !(density_kg_m3.is_finite() && *density_kg_m3 > 0.0) {
                         return Err(bad(
                             format!("wind_pressures[{k}].density_kg_m3"),
@@ -186,7 +187,7 @@ impl Assembly {
                     }
                     source.as_deref().map(|b| body(format!("wind_pressures[{k}].source"), b)).transpose()?
                 }
-                WindLaw::Table { time_s, pressure_ground_pa } => {
+                WindLaw::Table(PressureTable { time_s, pressure_ground_pa }) => {
                     if time_s.is_empty()
                         || time_s.len() != pressure_ground_pa.len()
                         || time_s.windows(2).any(|w| !(w[1] > w[0]))

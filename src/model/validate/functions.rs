@@ -49,7 +49,15 @@ pub(super) fn function(ctx: &Ctx, i: usize, f: &FunctionSpec) -> Result<Function
         }
         FormSpec::Table(points) => {
             if points.len() < 2 {
-                return Err(ctx.err(&path, format!("a table needs at least 2 points, got {}", points.len())));
+                return Err(ctx.err(
+                    &path,
+                    format!(
+                        "function {} `{}`: a table needs at least 2 points, got {}",
+                        f.id,
+                        f.name,
+                        points.len()
+                    ),
+                ));
             }
             for (k, w) in points.windows(2).enumerate() {
                 if w[1].0 <= w[0].0 {

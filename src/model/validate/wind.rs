@@ -7,9 +7,9 @@ use nalgebra::Vector3;
 
 use super::ctx::Ctx;
 use super::seat::seat_segment;
-use crate::model::body::{Wind, WindAllocation, WindLaw, WindPressure};
+use crate::model::body::{PressureTable, VelocityPressure, Wind, WindAllocation, WindPressure};
 use crate::spec::choice::WindMethod;
-use crate::spec::seat::{WindLawSpec, WindSpec};
+use crate::spec::seat::{PressureTableSpec, VelocityPressureSpec, WindLaw, WindSpec};
 use crate::units::{INCH, LBF};
 use crate::Result;
 
@@ -45,14 +45,14 @@ pub(super) fn wind(
             return Err(ctx.err(format!("{path}id"), format!("duplicate wind function id {}", p.id)));
         }
         let law = match &p.law {
-            WindLawSpec::Velocity {
+            WindLaw::Velocity(VelocityPressureSpec {
                 specific_heat_ratio,
                 sound_speed_in_s,
                 sound_speed_m_s,
                 pressure_psi,
                 pressure_pa,
                 velocity_segment,
-            } => {
+            }) => {
                 let c = ctx.pick(
                     &path,
                     ("sound_speed_in_s", *sound_speed_in_s),
@@ -75,12 +75,12 @@ pub(super) fn wind(
                     }
                 }
                 let source = seat_segment(ctx, &format!("{path}velocity_segment"), velocity_segment, seat)?;
-                WindLaw::Velocity {
+                WindLaw::Velocity(VelocityPressure {
                     density_kg_m3: specific_heat_ratio * pa.si / (c.si * c.si),
                     source: (source != seat).then_some(source),
-                }
+                })
             }
-            WindLawSpec::Table { rows_s_psi, rows_s_pa } => {
+            WindLaw::Table(PressureTableSpec { rows_s_psi, rows_s_pa }) => {
                 let (rows, k, f) = match (rows_s_psi, rows_s_pa) {
                     (Some(r), None) => (r, LBF / (INCH * INCH), "rows_s_psi"),
                     (None, Some(r)) => (r, 1.0, "rows_s_pa"),
@@ -89,10 +89,10 @@ pub(super) fn wind(
                     }
                 };
                 time_rows(ctx, &format!("{path}{f}"), rows)?;
-                WindLaw::Table {
+                WindLaw::Table(PressureTable {
                     time_s: rows.iter().map(|r| r[0]).collect(),
                     pressure_ground_pa: rows.iter().map(|r| k * Vector3::new(r[1], r[2], r[3])).collect(),
-                }
+                })
             }
         };
         pressures.push(WindPressure { id: p.id, name: p.name.clone(), law });

@@ -6,8 +6,9 @@ use std::collections::BTreeMap;
 use super::occupant::quat;
 use crate::model::assembly::desc::{ContactEllipsoid, SeatPlane};
 use crate::model::assembly::desc::{WindBlockerDesc, WindDesc};
-use crate::model::body::{Seat, Wind, WindLaw};
+use crate::model::body::{PressureTable, Seat, VelocityPressure, Wind};
 use crate::spec::choice::WindMethod;
+use crate::spec::seat::WindLaw;
 use crate::Result;
 
 /// The seat file's windblast (ATB cards E.6, F.7) as engine wind laws and allocations. `planes` are
@@ -17,7 +18,7 @@ pub(super) fn windblast(
     w: &Wind,
     planes: &[SeatPlane],
     ell_index: &BTreeMap<usize, (String, usize)>,
-) -> Result<(Vec<WindLaw>, Vec<WindDesc>)> {
+) -> Result<(Vec<WindLaw<VelocityPressure, PressureTable>>, Vec<WindDesc>)> {
     let pressures = w.pressures.iter().map(|p| p.law.clone()).collect();
     let own = |extra: Option<usize>| extra.and_then(|k| ell_index.get(&k)).map_or(0, |(_, i)| *i);
     let seat_ellipsoid = |extra: Option<usize>| {
