@@ -24,6 +24,70 @@ pub const MAX_JOBS: u64 = 1024;
 /// Most steps of the 1 g settle (not recorded step by step): 1 million, 100 s at 1e-4 s.
 pub const MAX_SETTLE_STEPS: usize = 1_000_000;
 
+/// Most points of the seat-motion grid (`model::seat_motion`: every sample interval cut into steps of
+/// at most 1e-4 s, 112 bytes a point): 2 million, 200 s of pulse, or a 2-million-row record at any rate
+/// (about 220 MB). An ejection's catapult and rocket last under 1 s and an ATB run a few seconds; a
+/// longer span is a unit mistake (milliseconds written under `time[s]`, which asks for 1e8 points).
+pub const MAX_SEAT_GRID_POINTS: usize = 2_000_000;
+
+/// Most segments of one occupant: 100. ATB's arrays hold 30 segments, GEBOD's human 15 and the
+/// Hybrid III deck 17; a file with more is not a human body model.
+pub const MAX_SEGMENTS: usize = 100;
+
+/// Heaviest segment \[kg\]: 1000. The heaviest person on record weighed about 635 kg, so no segment
+/// of a human (the lower torso of GEBOD's heaviest regression is under 60 kg) comes near it, and an
+/// ejection seat with its rocket is under 200 kg; more is a unit mistake, not a body.
+pub const MAX_SEGMENT_MASS_KG: f64 = 1000.0;
+
+/// Largest semi-axis of a contact ellipsoid \[m\]: 10. A human segment's is under 0.5 m and the
+/// largest seat or cockpit ellipsoid in an ATB deck under 1 m; 10 m is beyond any aircraft part an
+/// occupant can touch.
+pub const MAX_SEMI_AXIS_M: f64 = 10.0;
+
+/// Largest seat acceleration \[g\] in a pulse (a pulse CSV, a seat table, a tower or parametric
+/// pulse, after `pulse_scale`): 500 g. Ejection catapults peak near 20 g, the harshest crash-sled
+/// pulses with an occupant near 100 g, so 500 g leaves room for unfiltered spikes of a measured
+/// record; beyond it the occupant model (and the DRI, 148 575 at 1e5 g) means nothing.
+pub const MAX_SEAT_ACCEL_G: f64 = 500.0;
+
+/// Largest Coulomb friction coefficient \[-\]: 10. Rubber on dry concrete is about 1, webbing on a
+/// buckle or a flight suit on a cushion well below; 10 is a typo (or a locked point, which the seat
+/// file says with `Locked`).
+pub const MAX_FRICTION: f64 = 10.0;
+
+/// Largest positive belt slack \[m\]: 1. A harness with a metre of slack restrains nothing, and the
+/// belt law's strain loses its meaning (`--set belt_slack_in=1e308` gives an infinite belt). The
+/// negative side is bounded by the belt's own length (`scenario::build::harness`).
+pub const MAX_BELT_SLACK_M: f64 = 1.0;
+
+/// Largest move of the belt anchors (`anchor_dx_m`, `anchor_dy_m`, `anchor_dz_m`) \[m\]: 1. An ejection
+/// seat is about 0.5 m wide and deep; an anchor moved further is off the seat, not a design variant.
+pub const MAX_ANCHOR_MOVE_M: f64 = 1.0;
+
+/// `value` \[`unit`\] refused when its magnitude exceeds `max` (or it is not finite): the message says
+/// the value as given, the bound, and the constant of this file that sets it.
+pub fn magnitude(value: f64, max: f64, unit: &str, bound: &str) -> std::result::Result<(), String> {
+    if value.is_finite() && value.abs() <= max {
+        return Ok(());
+    }
+    let v = crate::units::readable(value);
+    let u = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+    Err(format!("{v}{u} is beyond the bound of +-{max}{u} (limits::{bound})"))
+}
+
+/// The number of rows of CSV `text` after its header, refused (naming `file` and the bound) when above
+/// [`MAX_SAMPLES`], before any row is parsed.
+pub fn csv_rows(file: &str, text: &str) -> Result<usize> {
+    let rows = text.lines().skip(1).filter(|l| !l.trim().is_empty()).count();
+    if rows > MAX_SAMPLES {
+        return Err(Error::input(
+            file,
+            format!("{rows} rows; egress reads at most {MAX_SAMPLES} samples per series (limits::MAX_SAMPLES)"),
+        ));
+    }
+    Ok(rows)
+}
+
 /// The number of intervals of `interval` in `span` (both in the same unit, usually s), refused with an
 /// input error naming `what` (the flag or field) when it exceeds `max` or is not a finite count.
 pub fn count(what: &str, span: f64, interval: f64, max: usize, unit_hint: &str) -> Result<usize> {
@@ -61,5 +125,16 @@ mod tests {
         );
         assert!(count("--rate-hz", 1.0, 0.0, MAX_SAMPLES, "samples").is_err());
         assert!(count("x", f64::NAN, 1.0, MAX_SAMPLES, "samples").is_err());
+    }
+
+    #[test]
+    fn magnitudes_beyond_a_bound_are_refused_quoting_the_value_as_given() {
+        assert!(magnitude(20.0, MAX_SEAT_ACCEL_G, "g", "MAX_SEAT_ACCEL_G").is_ok());
+        assert!(magnitude(-500.0, MAX_SEAT_ACCEL_G, "g", "MAX_SEAT_ACCEL_G").is_ok());
+        let m = magnitude(1e5, MAX_SEAT_ACCEL_G, "g", "MAX_SEAT_ACCEL_G").unwrap_err();
+        assert!(m.contains("100000 g") && m.contains("MAX_SEAT_ACCEL_G"), "{m}");
+        assert!(magnitude(f64::INFINITY, 1.0, "m", "X").is_err());
+        let big = format!("time[s],seat_accel[g]\n{}", "1,0\n".repeat(3));
+        assert_eq!(csv_rows("f.csv", &big).unwrap(), 3);
     }
 }

@@ -163,6 +163,23 @@ fn draw_all<DB: DrawingBackend>(
     root.present().map_err(|e| e.to_string())
 }
 
+/// The plot file extensions [`draw`] writes.
+const PLOT_EXTENSIONS: [&str; 2] = ["png", "svg"];
+
+fn plot_extension_error(path: &Path) -> Error {
+    Error::input(crate::io::temp_name::user_path(path), "plot file must end in .png or .svg")
+}
+
+/// Check, before a run starts, that `path` can take a plot ([`draw`]): a `.png` or `.svg` file that
+/// can be written (see [`crate::io::write::check_output_file`]).
+pub fn check_plot_path(path: &Path) -> Result<()> {
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or_default();
+    if !PLOT_EXTENSIONS.contains(&ext) {
+        return Err(plot_extension_error(path));
+    }
+    crate::io::write::check_output_file("plot", path, &PLOT_EXTENSIONS)
+}
+
 /// Draw `charts` stacked vertically into `path` (`.png` or `.svg`), each panel `width x panel_height` px.
 /// The picture is drawn in memory and written with [`crate::io::write::write_atomic`], so a failed write
 /// leaves no partial plot.
@@ -181,12 +198,7 @@ pub fn draw(path: &Path, charts: &[Chart], width: u32, panel_height: u32) -> Res
             draw_all(BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area(), charts).map_err(err)?;
             encode_png(&rgb, size).map_err(|e| err(format!("PNG encoding: {e}")))?
         }
-        _ => {
-            return Err(Error::input(
-                crate::io::temp_name::user_path(path),
-                "plot file must end in .png or .svg",
-            ))
-        }
+        _ => return Err(plot_extension_error(path)),
     };
     crate::io::write::write_atomic(path, &bytes)
 }

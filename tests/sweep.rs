@@ -353,11 +353,26 @@ fn edit_line(file: &Path, n: usize, edit: impl Fn(&str) -> String) {
     std::fs::write(file, lines.join("\n") + "\n").unwrap();
 }
 
-/// Merge `shards` into `out`, which must succeed; returns the merged `summary.csv`.
+/// Merge `shards` into `out`, which must write the whole summary and, as the fixture's run 4 failed,
+/// exit 1 saying so (issue 23); returns the merged `summary.csv`.
 fn merged(shards: &[PathBuf], out: &Path) -> String {
     let o = merge(shards, out);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("1 of 4 runs failed"), "{err}");
+    assert!(String::from_utf8_lossy(&o.stdout).contains("4 runs from"), "{err}");
     std::fs::read_to_string(out.join("summary.csv")).unwrap()
+}
+
+#[test]
+fn a_row_whose_values_are_not_its_ids_is_refused() {
+    let (_, shards) = fixture("swapped", &[&[1, 2], &[3, 4]]);
+    let out = dir("swapped-merged");
+    let file = shards[1].join("summary.csv");
+    // line 7 is run 3's row (belt_slack_in = 1, cushion_scale = 0.8): give it run 1's values
+    edit_line(&file, 7, |l| l.replacen("r0003,1,0.8,", "r0003,0,0.8,", 1));
+    refused(&merge(&shards, &out), &[&format!("{}:7:", file.display()), "r0003", "`belt_slack_in`"]);
+    assert!(!out.exists());
 }
 
 #[test]

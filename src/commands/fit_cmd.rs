@@ -7,9 +7,10 @@ use crate::fit::problem::{FitSeries, ModelKind};
 use crate::fit::report::FitReport;
 use crate::fit::{fit, FitOptions};
 use crate::io::testdata::{cg_csv, read_csv};
-use crate::io::write::{write_atomic, write_json, RunDir};
+use crate::io::input::refuse_same_file_twice;
+use crate::io::write::{check_output_dir, check_output_file, write_atomic, write_json, RunDir};
 use crate::lumped::model::DampingMode;
-use crate::plot::{draw, Chart, Line};
+use crate::plot::{check_plot_path, draw, Chart, Line};
 use crate::signal::reduce::reduce;
 use crate::units::{INCH, LB_MASS};
 use crate::{Error, Result};
@@ -173,6 +174,18 @@ pub fn print_table(r: &FitReport) {
 /// Run the command.
 pub fn run(a: &FitArgs) -> Result<()> {
     let mass = a.mass.mass_kg()?;
+    refuse_same_file_twice(&a.files)?;
+    for (flag, p) in [("--report", &a.report), ("--params-out", &a.params_out)] {
+        if let Some(p) = p {
+            check_output_file(flag, p, &[])?;
+        }
+    }
+    if let Some(p) = &a.plot {
+        check_plot_path(p)?;
+    }
+    if let Some(d) = &a.curves {
+        check_output_dir(d)?;
+    }
     let series = a.files.iter().map(|p| load_series(p, &a.reduce)).collect::<Result<Vec<_>>>()?;
     if a.curves.is_some() {
         refuse_duplicate_names(&a.files, &series)?;

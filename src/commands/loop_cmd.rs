@@ -108,6 +108,17 @@ pub fn run(args: &LoopArgs) -> Result<()> {
             })
             .collect::<Result<Vec<_>>>()?
     };
+    if let Some(i) = (1..library.len()).find(|&i| library[..i].contains(&library[i])) {
+        return Err(Error::invalid(
+            "command line",
+            "--effects",
+            format!("`{}` is given twice: each candidate effect is listed once", args.effects[i]),
+        ));
+    }
+    crate::io::input::refuse_same_file_twice(&args.files)?;
+    if let Some(dir) = &args.out {
+        crate::io::write::check_output_dir(dir)?;
+    }
     if let Some(s) = args.sigma_accel {
         check_flag("--sigma-accel", s, 0.0, true, 1e3)?;
     }
@@ -128,6 +139,19 @@ pub fn run(args: &LoopArgs) -> Result<()> {
         ..LoopOptions::default()
     };
     let records = args.files.iter().map(|f| read_csv(f)).collect::<Result<Vec<_>>>()?;
+    // --sigma-accel replaces the noise estimate of records without a pre-trigger window only
+    let has_pre = |r: &crate::io::testdata::TestRecord| {
+        r.occupant_accel_mps2.is_some() && r.time_s.first().is_some_and(|&t| t < 0.0)
+    };
+    if args.sigma_accel.is_some() && records.iter().all(has_pre) {
+        return Err(Error::input(
+            "--sigma-accel",
+            format!(
+                "applies to records without a pre-trigger window, and every file given has one ({}): their noise comes from that window",
+                args.files[0].display()
+            ),
+        ));
+    }
     let tests = prepare(&records, &o)?;
     let report = run_loop(tests, mass, &o)?;
     if let Some(dir) = &args.out {

@@ -4,11 +4,11 @@ use std::path::PathBuf;
 
 use crate::commands::pulse_input::PulseArgs;
 use crate::io::testdata::cg_csv;
-use crate::io::write::{write_atomic, write_json};
+use crate::io::write::{check_output_file, write_atomic, write_json};
 use crate::lumped::dri;
 use crate::lumped::model::LumpedModel;
 use crate::lumped::solver::simulate;
-use crate::plot::{draw, Chart, Line};
+use crate::plot::{check_plot_path, draw, Chart, Line};
 use crate::units::{G, INCH};
 use crate::Result;
 
@@ -52,6 +52,15 @@ struct LumpedSummary {
 
 /// Run the command.
 pub fn run(a: &LumpedArgs) -> Result<()> {
+    // every output path checked before the run, so a bad one leaves no other output behind
+    for (flag, p) in [("--csv", &a.csv), ("--json", &a.json)] {
+        if let Some(p) = p {
+            check_output_file(flag, p, &[])?;
+        }
+    }
+    if let Some(p) = &a.plot {
+        check_plot_path(p)?;
+    }
     let model = LumpedModel::load(&a.params)?;
     let (name, t, acc) = a.pulse.load()?;
     let r = simulate(&name, &model, &t, &acc)?;

@@ -22,7 +22,13 @@ pub struct MergeArgs {
 
 /// Run the command.
 pub fn run(a: &MergeArgs) -> Result<()> {
-    let n = merge(&a.dirs, &a.out)?;
-    println!("merge: {n} runs from {} folders; wrote {}", a.dirs.len(), a.out.join("summary.csv").display());
-    Ok(())
+    let m = merge(&a.dirs, &a.out)?;
+    println!(
+        "merge: {} runs from {} folders, {} failed; wrote {}",
+        m.runs,
+        a.dirs.len(),
+        m.failed,
+        a.out.join("summary.csv").display()
+    );
+    crate::sweep::row_check::failures(m.failed, m.runs)
 }

@@ -3,8 +3,8 @@
 use std::path::PathBuf;
 
 use crate::io::testdata::{cg_csv, read_csv};
-use crate::io::write::write_atomic;
-use crate::plot::{draw, Chart, Line};
+use crate::io::write::{check_output_file, write_atomic};
+use crate::plot::{check_plot_path, draw, Chart, Line};
 use crate::signal::cfc::Cfc;
 use crate::signal::reduce::{reduce, ReduceOptions};
 use crate::units::INCH;
@@ -54,6 +54,10 @@ pub struct ReduceArgs {
 
 /// Run the command.
 pub fn run(a: &ReduceArgs) -> Result<()> {
+    check_output_file("--out", &a.out, &[])?;
+    if let Some(p) = &a.plot {
+        check_plot_path(p)?;
+    }
     let rec = read_csv(&a.input)?;
     let src = a.input.display().to_string();
     let occ = rec.occupant_accel_mps2.as_ref().ok_or_else(|| {

@@ -5,7 +5,8 @@
 use std::path::PathBuf;
 
 use crate::commands::scenario_args::{OccupantArg, OverrideArgs};
-use crate::io::write::write_atomic;
+use crate::io::write::{check_output_file, write_atomic};
+use crate::plot::check_plot_path;
 use crate::model::seat_report::seat_report;
 use crate::outputs::seat_plot::{draw_seat, picture};
 use crate::scenario::build::build;
@@ -78,6 +79,9 @@ pub fn run(a: &SeatArgs) -> Result<()> {
 fn check(a: &CheckArgs) -> Result<()> {
     // what `simulate` builds from it (force laws, friction, belts, motion), so that a seat this
     // check passes is one a run accepts; no settle
+    if let Some(p) = &a.out {
+        check_output_file("--out", p, &[])?;
+    }
     let sc = build(&ScenarioSpec::default_for(a.occupant.name(), &a.seat), &a.seat)?;
     let rep = seat_report(&sc.config.seat, &a.seat);
     let md = rep.markdown();
@@ -93,6 +97,7 @@ fn check(a: &CheckArgs) -> Result<()> {
 }
 
 fn plot(a: &PlotArgs) -> Result<()> {
+    check_plot_path(&a.out)?;
     let mut spec = ScenarioSpec::default_for(a.occupant.name(), &a.seat);
     a.overrides.apply(&mut spec)?;
     let sc0 = build(&spec, &a.seat)?;

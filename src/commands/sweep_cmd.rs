@@ -122,11 +122,5 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         outcome.failed,
         a.out.join("summary.csv").display()
     );
-    if outcome.failed > 0 {
-        return Err(Error::Numerical(format!(
-            "{} of {} runs failed (their rows in summary.csv carry the error)",
-            outcome.failed, outcome.runs
-        )));
-    }
-    Ok(())
+    crate::sweep::row_check::failures(outcome.failed, outcome.runs)
 }

@@ -16,52 +16,52 @@ pub struct SynthArgs {
     #[arg(long)]
     pub out: PathBuf,
     /// Injected effect (`none`, a library effect, or `pan_resonance`).
-    #[arg(long, default_value = "none")]
+    #[arg(long, conflicts_with = "bench", default_value = "none")]
     pub effect: String,
     /// Number of tests.
-    #[arg(long, default_value_t = 9)]
+    #[arg(long, conflicts_with = "bench", default_value_t = 9)]
     pub tests: usize,
     /// Sample rate \[Hz\].
-    #[arg(long, default_value_t = 10_000.0, allow_hyphen_values = true)]
+    #[arg(long, conflicts_with = "bench", default_value_t = 10_000.0, allow_hyphen_values = true)]
     pub rate_hz: f64,
     /// RNG seed.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, conflicts_with = "bench", default_value_t = 1)]
     pub seed: u64,
     /// Effect magnitude multiplier (1 = the documented realistic magnitude).
-    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    #[arg(long, conflicts_with = "bench", default_value_t = 1.0, allow_hyphen_values = true)]
     pub scale: f64,
     /// White noise per accelerometer channel \[g\].
-    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true)]
+    #[arg(long, conflicts_with = "bench", default_value_t = 0.05, allow_hyphen_values = true)]
     pub sigma_g: f64,
     /// Digitizer step (quantisation) of both accelerometer channels \[g\] (0: none).
-    #[arg(long, default_value_t = 0.005, allow_hyphen_values = true)]
+    #[arg(long, conflicts_with = "bench", default_value_t = 0.005, allow_hyphen_values = true)]
     pub lsb_g: f64,
     /// Pre-trigger window \[s\] (0: the records start at the trigger).
-    #[arg(long, default_value_t = 0.1, allow_hyphen_values = true)]
+    #[arg(long, conflicts_with = "bench", default_value_t = 0.1, allow_hyphen_values = true)]
     pub t_pre_s: f64,
     /// Record length after the trigger \[s\].
-    #[arg(long, default_value_t = 0.3, allow_hyphen_values = true)]
+    #[arg(long, conflicts_with = "bench", default_value_t = 0.3, allow_hyphen_values = true)]
     pub t_end_s: f64,
     /// Constant bias of each channel (nominal, random sign, x[0.5, 1.5]) \[g\]. Default 0.1 with a
     /// pre-trigger window (its mean removes it), 0 without (records starting at the trigger come from
     /// channels zeroed before it; a residual zero shift is the `accel_bias` effect).
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, conflicts_with = "bench", allow_hyphen_values = true)]
     pub channel_bias_g: Option<f64>,
     /// Write digitized C.G. displacement curves (`cg_disp[m]`) with this white digitizing noise \[m\]
     /// instead of the raw accelerometer pair.
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, conflicts_with = "bench", allow_hyphen_values = true)]
     pub cg_disp_sigma_m: Option<f64>,
     /// Occupant weight \[lbf\].
-    #[arg(long, default_value_t = 145.0, allow_hyphen_values = true)]
+    #[arg(long, conflicts_with = "bench", default_value_t = 145.0, allow_hyphen_values = true)]
     pub weight_lb: f64,
     /// Run the acceptance bench instead and write `bench.json` into --out.
     #[arg(long)]
     pub bench: bool,
     /// Clean seeds of the bench.
-    #[arg(long, default_value_t = 40)]
+    #[arg(long, requires = "bench", default_value_t = 40)]
     pub clean_seeds: u64,
     /// Seeds per effect of the bench.
-    #[arg(long, default_value_t = 40)]
+    #[arg(long, requires = "bench", default_value_t = 40)]
     pub effect_seeds: u64,
 }
 

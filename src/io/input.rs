@@ -38,3 +38,23 @@ pub fn read_text(path: &Path) -> Result<String> {
         )
     })
 }
+
+/// Refuse a list of input files (the tests of one campaign) that names one file twice, also under two
+/// spellings (`t.csv` and `./t.csv`, or a link to it): each test would count twice in the fit.
+pub fn refuse_same_file_twice(files: &[std::path::PathBuf]) -> Result<()> {
+    let real: Vec<Option<std::path::PathBuf>> = files.iter().map(|p| std::fs::canonicalize(p).ok()).collect();
+    for (i, r) in real.iter().enumerate() {
+        let Some(r) = r else { continue };
+        if let Some(j) = real[..i].iter().position(|o| o.as_ref() == Some(r)) {
+            return Err(Error::input(
+                files[i].display().to_string(),
+                format!(
+                    "given twice (also as argument {}, {}): each test of a campaign is given once",
+                    j + 1,
+                    files[j].display()
+                ),
+            ));
+        }
+    }
+    Ok(())
+}

@@ -9,6 +9,7 @@
 
 use std::path::Path;
 
+use crate::limits::MAX_SEAT_ACCEL_G;
 use crate::units::{FOOT, G, INCH};
 use crate::{Error, Result};
 
@@ -64,6 +65,8 @@ fn split_header(h: &str) -> Option<(&str, &str)> {
 struct Col {
     index: usize,
     scale: f64,
+    /// The unit as the header writes it, for messages that quote a value as written.
+    unit: String,
 }
 
 fn find_col(
@@ -83,7 +86,7 @@ fn find_col(
                         format!("column `{h}`: unknown unit `{u}` (expected one of {units})"),
                     )
                 })?;
-                return Ok(Some(Col { index: i, scale }));
+                return Ok(Some(Col { index: i, scale, unit: u.to_string() }));
             }
         } else if h.trim() == name {
             return Err(Error::input_at(
@@ -111,6 +114,7 @@ fn parse(src: &str, name: &str, text: &str, need_response: bool) -> Result<TestR
     if text.trim().is_empty() {
         return Err(Error::input(src, "empty file"));
     }
+    crate::limits::csv_rows(src, text)?;
     let mut rdr =
         csv::ReaderBuilder::new().has_headers(true).trim(csv::Trim::All).from_reader(text.as_bytes());
     let headers = rdr.headers().map_err(|e| Error::input_at(src, 1, format!("bad header: {e}")))?.clone();
@@ -169,7 +173,16 @@ fn parse(src: &str, name: &str, text: &str, need_response: bool) -> Result<TestR
             }
         }
         t.push(ti);
-        sa.push(get(&seat, "seat_accel")?);
+        let a = get(&seat, "seat_accel")?;
+        if let Err(why) = crate::limits::magnitude(a / G, MAX_SEAT_ACCEL_G, "g", "MAX_SEAT_ACCEL_G") {
+            let written = rec.get(seat.index).unwrap_or_default();
+            return Err(Error::input_at(
+                src,
+                line,
+                format!("`seat_accel`: {written} {} is no seat pulse: {why}", seat.unit),
+            ));
+        }
+        sa.push(a);
         if let Some(c) = &occ {
             oa.push(get(c, "occupant_accel")?);
         }

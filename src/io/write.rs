@@ -122,6 +122,45 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     })
 }
 
+/// The nearest existing folder at or above `path`'s parent, refused when what exists there is a file
+/// (`out.csv/x.png` under a file `out.csv`): the path can then never be written.
+fn check_parent(path: &Path) -> Result<()> {
+    let mut up = path.parent();
+    while let Some(d) = up.filter(|d| !d.as_os_str().is_empty()) {
+        if let Ok(m) = std::fs::metadata(d) {
+            if m.is_dir() {
+                return Ok(());
+            }
+            return Err(Error::input(user_path(path), format!("{} is a file, not a folder", d.display())));
+        }
+        up = d.parent();
+    }
+    Ok(())
+}
+
+/// Check, before a run starts, that the output file `path` can be one: not a folder, under a folder
+/// (or one that can be made), and ending in one of `extensions` (any name when empty). Errors name
+/// `flag` and the path, as the write itself would, so a bad path is found before any work is done.
+pub fn check_output_file(flag: &str, path: &Path, extensions: &[&str]) -> Result<()> {
+    destination(path)?;
+    check_parent(path)?;
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or_default();
+    if !extensions.is_empty() && !extensions.contains(&ext) {
+        let want: Vec<String> = extensions.iter().map(|e| format!(".{e}")).collect();
+        return Err(Error::input(user_path(path), format!("{flag}: file must end in {}", want.join(" or "))));
+    }
+    Ok(())
+}
+
+/// Check, before a run starts, that the output folder `path` can be one ([`RunDir::begin`]'s refusals:
+/// a file, or a non-empty folder egress did not write), without creating anything.
+pub fn check_output_dir(path: &Path) -> Result<()> {
+    if let Some(why) = refuse_replacing(path) {
+        return Err(Error::input(user_path(path), why));
+    }
+    check_parent(path)
+}
+
 /// Serialize `value` as pretty JSON into `path` atomically.
 pub fn write_json<T: serde::Serialize>(path: &Path, value: &T) -> Result<()> {
     let text =

@@ -75,6 +75,8 @@ pub struct LumpedSpec {
     pub damping: DampingMode,
 }
 
+/// The SI value of whichever of `field_a` (in its unit, times `scale_a`) and `field_b` (SI) is given,
+/// that field's name, and the value as written there.
 fn one_of(
     src: &str,
     field_a: &str,
@@ -82,10 +84,10 @@ fn one_of(
     field_b: &str,
     b: Option<f64>,
     scale_a: f64,
-) -> Result<(f64, String)> {
+) -> Result<(f64, String, f64)> {
     match (a, b) {
-        (Some(v), None) => Ok((v * scale_a, field_a.to_string())),
-        (None, Some(v)) => Ok((v, field_b.to_string())),
+        (Some(v), None) => Ok((v * scale_a, field_a.to_string(), v)),
+        (None, Some(v)) => Ok((v, field_b.to_string(), v)),
         (Some(_), Some(_)) => {
             Err(Error::invalid(src, field_a, format!("give either `{field_a}` or `{field_b}`, not both")))
         }
@@ -95,10 +97,13 @@ fn one_of(
     }
 }
 
-fn positive(src: &str, field: &str, v: f64) -> Result<f64> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
+/// `si` if finite and > 0, else an error quoting `written` (the value as the file gives it) in the
+/// unit `field` names.
+fn positive(src: &str, field: &str, si: f64, written: f64) -> Result<f64> {
+    if si.is_finite() && si > 0.0 {
+        Ok(si)
     } else {
+        let v = crate::units::as_written(field, written);
         Err(Error::invalid(src, field, format!("must be a finite number > 0, got {v}")))
     }
 }
@@ -112,15 +117,15 @@ impl LumpedModel {
         damping_ratio: f64,
         damping: DampingMode,
     ) -> Result<Self> {
-        positive(src, "mass_kg", mass_kg)?;
+        positive(src, "mass_kg", mass_kg, mass_kg)?;
         match spring {
             Spring::Linear { k } => {
-                positive(src, "k_N_per_m", k)?;
+                positive(src, "k_N_per_m", k, k)?;
             }
             Spring::Bilinear { k1, k2, dbot } => {
-                positive(src, "k1_N_per_m", k1)?;
-                positive(src, "k2_N_per_m", k2)?;
-                positive(src, "dbot_m", dbot)?;
+                positive(src, "k1_N_per_m", k1, k1)?;
+                positive(src, "k2_N_per_m", k2, k2)?;
+                positive(src, "dbot_m", dbot, dbot)?;
             }
         }
         if !(damping_ratio.is_finite() && damping_ratio >= 0.0) {
@@ -171,11 +176,11 @@ impl LumpedModel {
 
     /// Validate a parsed spec; `src` names the file in errors.
     pub fn from_spec(src: &str, spec: &LumpedSpec) -> Result<Self> {
-        let (mass, mfield) = one_of(src, "weight_lb", spec.weight_lb, "mass_kg", spec.mass_kg, LB_MASS)?;
-        positive(src, &mfield, mass)?;
+        let (mass, mfield, mw) = one_of(src, "weight_lb", spec.weight_lb, "mass_kg", spec.mass_kg, LB_MASS)?;
+        positive(src, &mfield, mass, mw)?;
         let spring = match &spec.spring {
             SpringSpec::Linear { k_lb_per_in, k_n_per_m } => {
-                let (k, f) = one_of(
+                let (k, f, kw) = one_of(
                     src,
                     "spring.k_lb_per_in",
                     *k_lb_per_in,
@@ -183,10 +188,10 @@ impl LumpedModel {
                     *k_n_per_m,
                     LBF_PER_IN,
                 )?;
-                Spring::Linear { k: positive(src, &f, k)? }
+                Spring::Linear { k: positive(src, &f, k, kw)? }
             }
             SpringSpec::Bilinear { k1_lb_per_in, k1_n_per_m, k2_lb_per_in, k2_n_per_m, dbot_in, dbot_m } => {
-                let (k1, f1) = one_of(
+                let (k1, f1, w1) = one_of(
                     src,
                     "spring.k1_lb_per_in",
                     *k1_lb_per_in,
@@ -194,7 +199,7 @@ impl LumpedModel {
                     *k1_n_per_m,
                     LBF_PER_IN,
                 )?;
-                let (k2, f2) = one_of(
+                let (k2, f2, w2) = one_of(
                     src,
                     "spring.k2_lb_per_in",
                     *k2_lb_per_in,
@@ -202,11 +207,11 @@ impl LumpedModel {
                     *k2_n_per_m,
                     LBF_PER_IN,
                 )?;
-                let (d, f3) = one_of(src, "spring.dbot_in", *dbot_in, "spring.dbot_m", *dbot_m, INCH)?;
+                let (d, f3, w3) = one_of(src, "spring.dbot_in", *dbot_in, "spring.dbot_m", *dbot_m, INCH)?;
                 Spring::Bilinear {
-                    k1: positive(src, &f1, k1)?,
-                    k2: positive(src, &f2, k2)?,
-                    dbot: positive(src, &f3, d)?,
+                    k1: positive(src, &f1, k1, w1)?,
+                    k2: positive(src, &f2, k2, w2)?,
+                    dbot: positive(src, &f3, d, w3)?,
                 }
             }
         };

@@ -33,6 +33,8 @@
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
+use crate::limits::{MAX_SEAT_ACCEL_G, MAX_SEAT_GRID_POINTS};
+use crate::units::G;
 use crate::{Error, Result};
 
 const SRC: &str = "seat motion";
@@ -126,6 +128,23 @@ struct Knot {
     w_seat: Vector3<f64>,
 }
 
+/// The points of the grid [`SeatMotion`] integrates `time_s` \[s\] on (each interval cut into steps of at
+/// most [`MAX_STEP_S`], plus the first sample), counted before anything is allocated, and refused with
+/// the span, the count and the bound when above [`MAX_SEAT_GRID_POINTS`].
+pub fn check_grid(time_s: &[f64]) -> std::result::Result<usize, String> {
+    let points = 1.0 + time_s.windows(2).map(|w| ((w[1] - w[0]) / MAX_STEP_S).ceil().max(1.0)).sum::<f64>();
+    if points.is_finite() && points <= MAX_SEAT_GRID_POINTS as f64 {
+        return Ok(points as usize);
+    }
+    let (t0, t1) = (time_s.first().copied().unwrap_or(0.0), time_s.last().copied().unwrap_or(0.0));
+    Err(format!(
+        "{} samples from {t0} s to {t1} s ask for {points:.3e} points of the {MAX_STEP_S} s seat-motion grid; \
+         egress allows at most {MAX_SEAT_GRID_POINTS} (limits::MAX_SEAT_GRID_POINTS, 200 s of pulse): a span \
+         this long is usually milliseconds written under `time[s]`",
+        time_s.len()
+    ))
+}
+
 /// A prescribed seat acceleration history; see the module documentation.
 ///
 /// Default frame: the engine frame (linear) and the seat axes (angular), as the module documentation says.
@@ -194,6 +213,18 @@ impl SeatMotion {
                 ));
             }
         }
+        if let Some(k) = (0..n).find(|&i| linear[i].norm() > MAX_SEAT_ACCEL_G * G) {
+            return Err(Error::invalid(
+                SRC,
+                format!("linear[{k}]"),
+                format!(
+                    "{:.1} g at t = {} s is no seat pulse (limits::MAX_SEAT_ACCEL_G = {MAX_SEAT_ACCEL_G} g)",
+                    linear[k].norm() / G,
+                    time_s[k]
+                ),
+            ));
+        }
+        check_grid(&time_s).map_err(|msg| Error::invalid(SRC, "time_s", msg))?;
         let mut m = Self {
             time_s,
             linear,

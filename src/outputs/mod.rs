@@ -2,7 +2,7 @@
 //! channels, the simulate driver (`simulate`) and the seat picture (`seat_plot`).
 
 pub mod atb_channels;
-mod channels;
+pub(crate) mod channels;
 pub mod injury;
 pub mod loadcell;
 pub mod loads;

@@ -83,6 +83,8 @@ impl TowerStats {
                 return Err(Error::invalid(src, f, format!("must be > 0, got {x}")));
             }
         }
+        crate::limits::magnitude(p, crate::limits::MAX_SEAT_ACCEL_G, "g", "MAX_SEAT_ACCEL_G")
+            .map_err(|m| Error::invalid(src, "peak_g", m))?;
         let tr = p / onset_g_per_s;
         let td = tr + DECAY_S;
         let tf = te.min(tv - TAIL_S);

@@ -249,6 +249,12 @@ pub static KEYS: &[Key] = &[
         doc: "as `belt_slack_m`, in inches",
         example: "0.5",
         apply: |s, v, _| {
+            let max_in = crate::limits::MAX_BELT_SLACK_M / INCH;
+            if v.num()? > max_in {
+                let x = crate::units::readable(v.num()?);
+                let why = format!("belt_slack_in: {x} in is beyond {max_in:.1} in of slack (limits::MAX_BELT_SLACK_M = 1 m): such a belt restrains nothing");
+                return Err(Error::input("--set", why));
+            }
             s.belt_slack_m = Some(v.num()? * INCH);
             s.belt_pretension_n = None;
             Ok(())

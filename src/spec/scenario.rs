@@ -292,6 +292,14 @@ impl ScenarioSpec {
         if let Some(t) = self.belt_pretension_n {
             nonneg("belt_pretension_n", t)?;
         }
+        if let Some(sl) = self.belt_slack_m.filter(|&sl| sl > crate::limits::MAX_BELT_SLACK_M) {
+            let why = format!("{} m is beyond {} m of slack (limits::MAX_BELT_SLACK_M): such a belt restrains nothing", crate::units::readable(sl), crate::limits::MAX_BELT_SLACK_M);
+            return Err(Error::invalid(src, "belt_slack_m", why));
+        }
+        for (f, d) in ["anchor_dx_m", "anchor_dy_m", "anchor_dz_m"].iter().zip(self.anchor_offset_m) {
+            crate::limits::magnitude(d, crate::limits::MAX_ANCHOR_MOVE_M, "m", "MAX_ANCHOR_MOVE_M")
+                .map_err(|m| Error::invalid(src, *f, format!("{m}: the anchor would be off the seat")))?;
+        }
         for (f, a) in [("back_angle_deg", self.back_angle_deg), ("pan_angle_deg", self.pan_angle_deg)] {
             if let Some(a) = a.filter(|a| !(a.is_finite() && a.abs() < 60.0)) {
                 return Err(Error::invalid(src, f, format!("{a} deg must lie in (-60, 60)")));

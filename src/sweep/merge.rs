@@ -13,7 +13,9 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use crate::io::write::{write_atomic, RunDir};
-use crate::sweep::row_check::{check_row, columns};
+use crate::scenario::provenance::sha256_hex;
+use crate::sweep::design::{parse_vary, read_plan, Design};
+use crate::sweep::row_check::{check_row, columns, failed, record, Cell};
 use crate::{Error, Result};
 
 /// One run's row of a shard: its id, its 1-based line in the file and its bytes (newline included).
@@ -35,6 +37,8 @@ struct ShardSummary {
     runs: usize,
     /// Its rows, in file order.
     rows: Vec<Row>,
+    /// Its columns and what each holds.
+    cols: Vec<(String, Cell)>,
 }
 
 /// Read and check the `summary.csv` at `path` whole.
@@ -64,11 +68,11 @@ fn read_summary(path: &Path) -> Result<ShardSummary> {
             Ok(Row { id: check_row(&file, line, text, &cols, runs)?, line, text: text.to_string() })
         })
         .collect::<Result<Vec<_>>>()?;
-    Ok(ShardSummary { file, header, runs, rows })
+    Ok(ShardSummary { file, header, runs, rows, cols })
 }
 
-/// The merged `summary.csv` of the shards in `dirs`, and its run count; every shard checked whole.
-fn merged_summary(dirs: &[PathBuf]) -> Result<(String, usize)> {
+/// The merged `summary.csv` of the shards in `dirs`; every shard checked whole.
+fn merged_summary(dirs: &[PathBuf]) -> Result<Merged> {
     let shards = dirs.iter().map(|d| read_summary(&d.join("summary.csv"))).collect::<Result<Vec<_>>>()?;
     let first = shards.first().ok_or_else(|| Error::input("merge", "no folders given"))?;
     let mut rows: BTreeMap<usize, (&ShardSummary, &Row)> = BTreeMap::new();
@@ -93,6 +97,7 @@ fn merged_summary(dirs: &[PathBuf]) -> Result<(String, usize)> {
             }
         }
     }
+    check_rows_match_ids(&shards)?;
     let n = first.runs;
     if rows.len() != n {
         let missing: Vec<usize> = (1..=n).filter(|i| !rows.contains_key(i)).collect();
@@ -110,7 +115,69 @@ fn merged_summary(dirs: &[PathBuf]) -> Result<(String, usize)> {
     }
     let mut text = first.header.clone();
     rows.values().for_each(|(_, r)| text.push_str(&r.text));
-    Ok((text, n))
+    let failed = rows.values().filter(|(s, r)| failed(&r.text, &s.cols)).count();
+    Ok(Merged { text, runs: n, failed })
+}
+
+/// The merged `summary.csv`: its text, its run count and how many of those runs failed.
+#[derive(Debug)]
+pub struct Merged {
+    /// The file's bytes.
+    pub text: String,
+    /// Runs of the sweep.
+    pub runs: usize,
+    /// Runs whose row records an error.
+    pub failed: usize,
+}
+
+/// The design a shard's `header` records, to check each row's values against its id: the `# vary:`
+/// lines, and the plan file of a `# input: plan PATH sha256=HEX` line when it is still there with
+/// that hash. `None` when the plan cannot be read back (the rows' ids are then checked for range
+/// and uniqueness only).
+fn header_design(header: &str) -> Option<Design> {
+    let mut factors = Vec::new();
+    let mut plan = None;
+    for line in header.lines() {
+        if let Some(v) = line.strip_prefix("# vary: ") {
+            factors.push(parse_vary(v).ok()?);
+        }
+        if let Some((path, sum)) = line.strip_prefix("# input: plan ").and_then(|r| r.rsplit_once(" sha256=")) {
+            let bytes = std::fs::read(path).ok()?;
+            if sha256_hex(&bytes) != sum {
+                return None;
+            }
+            plan = Some(read_plan(Path::new(path)).ok()?);
+        }
+    }
+    let plan = plan.unwrap_or_default();
+    factors.extend(plan.factors.iter().cloned());
+    Design::new(&factors, plan.hypercube.as_ref()).ok()
+}
+
+/// Refuse a row whose varied values are not those the sweep's design gives its id (a row pasted from
+/// another run or another sweep, or edited).
+fn check_rows_match_ids(shards: &[ShardSummary]) -> Result<()> {
+    let Some(first) = shards.first() else { return Ok(()) };
+    let Some(design) = header_design(&first.header) else { return Ok(()) };
+    for s in shards {
+        for r in &s.rows {
+            let (Some(run), Some(rec)) = (design.runs.get(r.id - 1), record(&r.text)) else { continue };
+            for (j, (key, want)) in run.values.iter().enumerate() {
+                let got = rec.get(1 + j).unwrap_or_default();
+                if got != want {
+                    return Err(Error::input_at(
+                        &s.file,
+                        r.line,
+                        format!(
+                            "run r{:04} has `{key}` = `{got}`, but the sweep's design (its header) gives that run `{want}`: the row is not run r{:04}'s",
+                            r.id, r.id
+                        ),
+                    ));
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Refuse an existing `out` that holds one of the shard folders `dirs`: replacing it whole would
@@ -137,12 +204,12 @@ fn refuse_out_holding_a_shard(dirs: &[PathBuf], out: &Path) -> Result<()> {
 /// Merge the summaries in `dirs` into `out` (`summary.csv` and its picture `summary.png`), written
 /// whole or not at all and only after every shard checked out; returns the number of runs. `out`
 /// must be new, empty, or a folder egress wrote ([`RunDir::begin`]), and hold none of the shards.
-pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<usize> {
-    let (text, n) = merged_summary(dirs)?;
+pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Merged> {
+    let merged = merged_summary(dirs)?;
     refuse_out_holding_a_shard(dirs, out)?;
     let run = RunDir::begin(out)?;
-    write_atomic(&run.path().join("summary.csv"), text.as_bytes())?;
-    crate::sweep::plot::draw_summary(&text, &run.path().join("summary.png"))?;
+    write_atomic(&run.path().join("summary.csv"), merged.text.as_bytes())?;
+    crate::sweep::plot::draw_summary(&merged.text, &run.path().join("summary.png"))?;
     run.commit()?;
-    Ok(n)
+    Ok(merged)
 }

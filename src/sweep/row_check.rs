@@ -144,3 +144,19 @@ pub(crate) fn check_row(
     }
     Ok(id)
 }
+
+/// `Ok` when no run failed; otherwise the error `sweep` and `merge` exit with (1: the inputs were
+/// valid, some runs are not), saying how many failed, after `summary.csv` is written with their rows.
+pub(crate) fn failures(failed: usize, runs: usize) -> Result<()> {
+    if failed == 0 {
+        return Ok(());
+    }
+    Err(Error::Numerical(format!("{failed} of {runs} runs failed (their rows in summary.csv carry the error)")))
+}
+
+/// Whether row `line` records a failed run (its status cell is not `ok`); `cols` as [`columns`] gives.
+pub(crate) fn failed(line: &str, cols: &[(String, Cell)]) -> bool {
+    let status = cols.iter().position(|(_, kind)| *kind == Cell::Status);
+    let rec = record(line);
+    matches!((status, rec), (Some(j), Some(r)) if r.get(j) != Some("ok"))
+}

@@ -20,6 +20,7 @@ use rayon::prelude::*;
 
 use crate::io::temp_name::{process_alive, user_path};
 use crate::io::write::write_atomic;
+use crate::outputs::channels::check_sample_rate_for_channels;
 use crate::outputs::simulate::simulate_settled;
 use crate::outputs::write::write_outputs;
 use crate::scenario::build::build;
@@ -74,8 +75,18 @@ fn run_spec(base: &ScenarioSpec, src: &str, run: &Run) -> Result<ScenarioSpec> {
         spec.set(&format!("{k}={v}"))
             .map_err(|e| Error::input("--vary", format!("run {} ({k}={v}): {e}", run.name())))?;
     }
-    spec.validate(src)?;
+    spec.validate(src).map_err(|e| in_run(run, e))?;
     Ok(spec)
+}
+
+/// An input error of `run`'s scenario named by the `--vary` values that made it (the base scenario's
+/// own errors, with no varied value, stay as they are).
+fn in_run(run: &Run, e: Error) -> Error {
+    if run.values.is_empty() || e.exit_code() != 2 {
+        return e;
+    }
+    let values: Vec<String> = run.values.iter().map(|(k, v)| format!("{k}={v}")).collect();
+    Error::input("--vary", format!("run {} ({}): {e}", run.name(), values.join(", ")))
 }
 
 fn row_path(out: &Path, run: &Run) -> PathBuf {
@@ -205,6 +216,27 @@ fn refuse_other_shards_rows(sw: &Sweep, runs: &[Run]) -> Result<()> {
 pub fn run_sweep(sw: &Sweep, progress: bool) -> Result<Outcome> {
     let runs = sw.shard.select(&sw.design.runs);
     let specs = runs.iter().map(|r| run_spec(&sw.base, &sw.src, r)).collect::<Result<Vec<_>>>()?;
+    let pending: Vec<(usize, &Run)> =
+        runs.iter().enumerate().filter(|(_, r)| !row_path(&sw.out, r).exists()).collect();
+    // build every pending run before the folder is touched: a value the scenario refuses (an input
+    // error, exit 2) stops the sweep naming its run; any other failure to build is that run's row
+    let built: Vec<Result<_>> = pending
+        .par_iter()
+        .map(|(i, _)| {
+            let sc = build(&specs[*i], &sw.src)?;
+            check_sample_rate_for_channels(&sw.src, sc.settings.dt * sc.settings.record_every as f64)?;
+            Ok(sc)
+        })
+        .collect();
+    if let Some(p) = built.iter().position(|b| b.as_ref().is_err_and(|e| e.exit_code() == 2)) {
+        let run = pending[p].1;
+        if let Some(Err(e)) = built.into_iter().nth(p) {
+            return Err(in_run(run, e));
+        }
+        return Err(Error::Numerical(format!("run {}: its build error went missing", run.name())));
+    }
+    let built: Vec<std::result::Result<_, String>> =
+        built.into_iter().map(|b| b.map_err(|e| e.to_string())).collect();
     // the same folder holds the same sweep only: a new or empty folder, or one this sweep began
     let head = sw.out.join("header.txt");
     if sw.out.is_file() {
@@ -233,13 +265,8 @@ pub fn run_sweep(sw: &Sweep, progress: bool) -> Result<Outcome> {
         Err(_) => write_atomic(&head, sw.header.as_bytes())?,
     }
     refuse_other_shards_rows(sw, runs)?;
-    let pending: Vec<(usize, &Run)> =
-        runs.iter().enumerate().filter(|(_, r)| !row_path(&sw.out, r).exists()).collect();
     let skipped = runs.len() - pending.len();
     check_done_rows(sw, runs)?;
-    // build every pending run; a run that does not build is a row with its error
-    let built: Vec<std::result::Result<_, String>> =
-        pending.par_iter().map(|(i, _)| build(&specs[*i], &sw.src).map_err(|e| e.to_string())).collect();
     let mut keys: Vec<String> = Vec::new();
     let run_keys: Vec<Option<String>> = pending
         .iter()

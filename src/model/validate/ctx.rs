@@ -40,10 +40,26 @@ impl Scalable for [V3; 3] {
     }
 }
 
-/// A value picked from a deck-unit / SI pair: the SI value and the field it came from.
+/// A value picked from a deck-unit / SI pair: the SI value, the field it came from and the value as
+/// written there (in the field's unit, for messages).
 pub(super) struct Picked<T> {
     pub(super) si: T,
     pub(super) field: String,
+    pub(super) written: T,
+}
+
+impl Picked<f64> {
+    /// The value as the user wrote it, with its field's unit (`-1000 lb/in`).
+    pub(super) fn as_written(&self) -> String {
+        crate::units::as_written(&self.field, self.written)
+    }
+}
+
+impl Picked<V3> {
+    /// Component `i` as the user wrote it, with its field's unit.
+    pub(super) fn component_as_written(&self, i: usize) -> String {
+        crate::units::as_written(&self.field, self.written[i])
+    }
 }
 
 /// Validation context: the file name and helpers that build errors for it.
@@ -64,10 +80,10 @@ impl Ctx<'_> {
         k: f64,
         si: (&str, Option<T>),
     ) -> Result<Picked<T>> {
-        let (field, value) =
+        let (field, value, written) =
             match (us.1, si.1) {
-                (Some(v), None) => (us.0, v.scaled(k)),
-                (None, Some(v)) => (si.0, v),
+                (Some(v), None) => (us.0, v.scaled(k), v),
+                (None, Some(v)) => (si.0, v, v),
                 (Some(_), Some(_)) => {
                     return Err(self
                         .err(format!("{path}{}", us.0), format!("give `{}` or `{}`, not both", us.0, si.0)))
@@ -81,7 +97,7 @@ impl Ctx<'_> {
         if !value.finite() {
             return Err(self.err(field, "must be finite"));
         }
-        Ok(Picked { si: value, field })
+        Ok(Picked { si: value, field, written })
     }
 
     /// Like [`Self::pick`] with a default of zero when neither is given.
@@ -93,14 +109,14 @@ impl Ctx<'_> {
         si: (&str, Option<f64>),
     ) -> Result<Picked<f64>> {
         if us.1.is_none() && si.1.is_none() {
-            return Ok(Picked { si: 0.0, field: format!("{path}{}", si.0) });
+            return Ok(Picked { si: 0.0, field: format!("{path}{}", si.0), written: 0.0 });
         }
         self.pick(path, us, k, si)
     }
 
     pub(super) fn non_negative(&self, p: Picked<f64>) -> Result<f64> {
         if p.si < 0.0 {
-            return Err(self.err(p.field, format!("must be >= 0, got {}", p.si)));
+            return Err(self.err(&p.field, format!("must be >= 0, got {}", p.as_written())));
         }
         Ok(p.si)
     }

@@ -33,6 +33,10 @@ pub(super) fn harness(
             INCH,
             ("initial_slack_m", belt.initial_slack_m),
         )?;
+        if slack.si > crate::limits::MAX_BELT_SLACK_M {
+            let max = crate::limits::MAX_BELT_SLACK_M;
+            return Err(ctx.err(&slack.field, format!("{} is beyond {max} m of slack (limits::MAX_BELT_SLACK_M): such a belt restrains nothing", slack.as_written())));
+        }
         let mut points = Vec::with_capacity(belt.points.len());
         for (k, p) in belt.points.iter().enumerate() {
             let pp = format!("{path}points[{k}].");
@@ -46,10 +50,10 @@ pub(super) fn harness(
                 BeltPointFrictionSpec::Function(id) => {
                     let function = funcs.get(&format!("{pp}friction"), id)?;
                     let mu_along = functions[function].d4;
-                    if !(mu_along.is_finite() && mu_along >= 0.0) {
+                    if !(mu_along.is_finite() && (0.0..=crate::limits::MAX_FRICTION).contains(&mu_along)) {
                         return Err(ctx.err(
                             format!("{pp}friction"),
-                            format!("friction function {id}: its along-belt coefficient (E.2 D4, `d4`) is {mu_along}; it must be finite and >= 0"),
+                            format!("friction function {id}: its along-belt coefficient (E.2 D4, `d4`) is {mu_along}; it must be finite, >= 0 and <= {} (limits::MAX_FRICTION)", crate::limits::MAX_FRICTION),
                         ));
                     }
                     BeltPointFriction::Coulomb { function, mu_along }

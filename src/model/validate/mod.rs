@@ -42,6 +42,10 @@ use wind::wind;
 /// Validates an occupant spec read from `file`.
 pub fn occupant(file: &str, spec: &OccupantSpec) -> Result<Occupant> {
     let ctx = Ctx { file };
+    if spec.segments.len() > crate::limits::MAX_SEGMENTS {
+        let (n, max) = (spec.segments.len(), crate::limits::MAX_SEGMENTS);
+        return Err(ctx.err("segments", format!("{n} segments; at most {max} (limits::MAX_SEGMENTS)")));
+    }
     let seg = index_names(&ctx, "segments", spec.segments.iter().map(|s| s.name.as_str()))?;
     let root = *seg.get(ROOT).ok_or_else(|| ctx.err("segments", format!("no root segment `{ROOT}`")))?;
     let segments = spec

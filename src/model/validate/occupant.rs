@@ -125,7 +125,7 @@ fn resistance(
         ("coulomb_full_speed_rad_s", r.coulomb_full_speed_rad_s),
     )?;
     if speed.si <= 0.0 {
-        return Err(ctx.err(speed.field, format!("must be > 0, got {} rad/s", speed.si)));
+        return Err(ctx.err(&speed.field, format!("must be > 0, got {}", speed.as_written())));
     }
     Ok(JointResistance {
         flexure,

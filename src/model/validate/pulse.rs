@@ -4,7 +4,9 @@
 use nalgebra::Vector3;
 
 use super::ctx::Ctx;
+use crate::limits::{magnitude, MAX_SAMPLES, MAX_SEAT_ACCEL_G};
 use crate::model::pulse::{ParametricPulse, Pulse, TablePulse};
+use crate::model::seat_motion::check_grid;
 use crate::spec::pulse::{PulseSpec, TableInterpolationSpec};
 use crate::units::{DEG, G};
 use crate::Result;
@@ -27,6 +29,17 @@ pub(super) fn pulse(ctx: &Ctx, p: &PulseSpec) -> Result<Pulse> {
                     ));
                 }
             }
+            if rows.len() > MAX_SAMPLES {
+                let n = rows.len();
+                return Err(ctx.err("pulse.rows_s_g_deg_s2", format!("{n} rows; at most {MAX_SAMPLES} (limits::MAX_SAMPLES)")));
+            }
+            for (k, r) in rows.iter().enumerate() {
+                let g = (r[1] * r[1] + r[2] * r[2] + r[3] * r[3]).sqrt();
+                magnitude(g, MAX_SEAT_ACCEL_G, "g", "MAX_SEAT_ACCEL_G")
+                    .map_err(|m| ctx.err(format!("pulse.rows_s_g_deg_s2[{k}]"), format!("acceleration {m}")))?;
+            }
+            let times: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+            check_grid(&times).map_err(|m| ctx.err("pulse.rows_s_g_deg_s2", m))?;
             if t.interpolation == TableInterpolationSpec::QuadraticPairs {
                 if rows.len() % 2 == 0 {
                     return Err(ctx.err(
@@ -74,6 +87,9 @@ pub(super) fn pulse(ctx: &Ctx, p: &PulseSpec) -> Result<Pulse> {
                 if !v.is_finite() || v < 0.0 {
                     return Err(ctx.err(format!("pulse.{name}"), format!("must be finite and >= 0, got {v}")));
                 }
+            }
+            for (name, v) in [("peak_g", q.peak_g), ("sustain_g", q.sustain_g)] {
+                magnitude(v, MAX_SEAT_ACCEL_G, "g", "MAX_SEAT_ACCEL_G").map_err(|m| ctx.err(format!("pulse.{name}"), m))?;
             }
             if q.peak_g <= 0.0 {
                 return Err(ctx.err("pulse.peak_g", format!("must be > 0, got {}", q.peak_g)));

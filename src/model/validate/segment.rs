@@ -4,6 +4,7 @@
 use nalgebra::{Matrix3, Rotation3};
 
 use super::ctx::{vec3, Ctx};
+use crate::limits::{MAX_SEGMENT_MASS_KG, MAX_SEMI_AXIS_M};
 use crate::model::body::{Ellipsoid, Segment};
 use crate::spec::occupant::{EllipsoidSpec, SegmentSpec};
 use crate::units::{INCH, LBF_IN, LB_MASS};
@@ -26,8 +27,17 @@ pub(super) fn ellipsoid(
     orientation: Rotation3<f64>,
 ) -> Result<Ellipsoid> {
     let axes = ctx.pick(path, ("semi_axes_in", e.semi_axes_in), INCH, ("semi_axes_m", e.semi_axes_m))?;
-    if let Some(a) = axes.si.iter().find(|a| **a <= 0.0) {
-        return Err(ctx.err(axes.field, format!("semi-axes must be > 0, got {a} m")));
+    if let Some(i) = (0..3).find(|&i| axes.si[i] <= 0.0) {
+        return Err(ctx.err(&axes.field, format!("semi-axes must be > 0, got {}", axes.component_as_written(i))));
+    }
+    if let Some(i) = (0..3).find(|&i| axes.si[i] > MAX_SEMI_AXIS_M) {
+        return Err(ctx.err(
+            &axes.field,
+            format!(
+                "semi-axis {} is beyond {MAX_SEMI_AXIS_M} m (limits::MAX_SEMI_AXIS_M): no body part or seat part is that large",
+                axes.component_as_written(i)
+            ),
+        ));
     }
     let centre = ctx.pick(path, ("centre_in", e.centre_in), INCH, ("centre_m", e.centre_m))?;
     Ok(Ellipsoid { semi_axes_m: vec3(axes.si), centre_m: vec3(centre.si), orientation })
@@ -36,7 +46,17 @@ pub(super) fn ellipsoid(
 pub(super) fn segment(ctx: &Ctx, path: &str, s: &SegmentSpec) -> Result<Segment> {
     let mass = ctx.pick(path, ("weight_lb", s.weight_lb), LB_MASS, ("mass_kg", s.mass_kg))?;
     if mass.si <= 0.0 {
-        return Err(ctx.err(mass.field, format!("mass must be > 0, got {} kg", mass.si)));
+        return Err(ctx.err(&mass.field, format!("mass must be > 0, got {}", mass.as_written())));
+    }
+    if mass.si > MAX_SEGMENT_MASS_KG {
+        return Err(ctx.err(
+            &mass.field,
+            format!(
+                "{} ({:.4e} kg) is beyond {MAX_SEGMENT_MASS_KG} kg (limits::MAX_SEGMENT_MASS_KG): no segment of a person or a seat weighs that",
+                mass.as_written(),
+                mass.si
+            ),
+        ));
     }
     let moments = ctx.pick(
         path,
@@ -45,8 +65,11 @@ pub(super) fn segment(ctx: &Ctx, path: &str, s: &SegmentSpec) -> Result<Segment>
         ("principal_moments_kg_m2", s.principal_moments_kg_m2),
     )?;
     let i = moments.si;
-    if let Some(v) = i.iter().find(|v| **v <= 0.0) {
-        return Err(ctx.err(moments.field, format!("principal moments must be > 0, got {v} kg m^2")));
+    if let Some(k) = (0..3).find(|&k| i[k] <= 0.0) {
+        return Err(ctx.err(
+            &moments.field,
+            format!("principal moments must be > 0, got {}", moments.component_as_written(k)),
+        ));
     }
     for k in 0..3 {
         let (a, b, c) = (i[k], i[(k + 1) % 3], i[(k + 2) % 3]);

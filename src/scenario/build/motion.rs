@@ -42,6 +42,13 @@ pub(super) fn seat_motion(
         let n = t.len();
         SeatMotion::new(t, a, vec![Vector3::zeros(); n])
     };
+    // a pulse scaled past the bounds of a seat pulse is refused naming the factor that took it there
+    let scaled = |e: Error| match e {
+        Error::Invalid { .. } if k != 1.0 && e.to_string().contains("MAX_SEAT_ACCEL_G") => {
+            Error::input("pulse_scale", format!("factor {k} takes the pulse beyond a seat pulse: {e}"))
+        }
+        e => e,
+    };
     let motion = match &spec.pulse {
         PulseChoice::Seat => match &seat.pulse {
             Pulse::Table(tp) => {
@@ -62,14 +69,15 @@ pub(super) fn seat_motion(
                     }
                     vec![Vector3::zeros(); tp.t_s.len()]
                 };
-                let m = SeatMotion::in_frame(tp.t_s.clone(), lin, angular, frame)?;
+                let m = SeatMotion::in_frame(tp.t_s.clone(), lin, angular, frame).map_err(scaled)?;
                 match tp.interpolation {
                     TableInterpolationSpec::Linear => m,
                     TableInterpolationSpec::QuadraticPairs => m.with_quadratic_pairs()?,
                 }
             }
             Pulse::Parametric(pp) => {
-                along(grid.clone(), grid.iter().map(|&x| up_inertial * pp.accel_mps2(x) * k).collect())?
+                along(grid.clone(), grid.iter().map(|&x| up_inertial * pp.accel_mps2(x) * k).collect())
+                    .map_err(scaled)?
             }
         },
         PulseChoice::Csv(path) => {
@@ -84,13 +92,14 @@ pub(super) fn seat_motion(
                 ));
             }
             along(r.time_s.clone(), r.seat_accel_mps2.iter().map(|a| rail_axis * *a * k).collect())
+                .map_err(scaled)
                 .map_err(|e| Error::input(path.clone(), e.to_string()))?
         }
         PulseChoice::Stationary => along(vec![0.0, spec.duration_s], vec![Vector3::zeros(); 2])?,
         PulseChoice::Tower(st) => {
             let p = st.pulse("pulse.Tower")?;
             let (t, a) = p.sample(dt_p, spec.duration_s);
-            along(t, a.iter().map(|a| rail_axis * *a * k).collect())?
+            along(t, a.iter().map(|a| rail_axis * *a * k).collect()).map_err(scaled)?
         }
     };
     Ok((motion, rail_axis, grid))
