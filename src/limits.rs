@@ -82,7 +82,9 @@ pub fn csv_rows(file: &str, text: &str) -> Result<usize> {
     if rows > MAX_SAMPLES {
         return Err(Error::input(
             file,
-            format!("{rows} rows; egress reads at most {MAX_SAMPLES} samples per series (limits::MAX_SAMPLES)"),
+            format!(
+                "{rows} rows; egress reads at most {MAX_SAMPLES} samples per series (limits::MAX_SAMPLES)"
+            ),
         ));
     }
     Ok(rows)

@@ -43,7 +43,10 @@ impl PulseArgs {
                 if given {
                     return Err(Error::input(
                         flag,
-                        format!("applies to a --tower pulse, not to --pulse {} (a CSV has its own samples)", p.display()),
+                        format!(
+                            "applies to a --tower pulse, not to --pulse {} (a CSV has its own samples)",
+                            p.display()
+                        ),
                     ));
                 }
             }

@@ -6,9 +6,9 @@ use std::path::PathBuf;
 
 use crate::commands::scenario_args::{OccupantArg, OverrideArgs};
 use crate::io::write::{check_output_file, write_atomic};
-use crate::plot::check_plot_path;
 use crate::model::seat_report::seat_report;
 use crate::outputs::seat_plot::{draw_seat, picture};
+use crate::plot::check_plot_path;
 use crate::scenario::build::build;
 use crate::scenario::settle::settle;
 use crate::spec::scenario::ScenarioSpec;

@@ -293,7 +293,11 @@ impl ScenarioSpec {
             nonneg("belt_pretension_n", t)?;
         }
         if let Some(sl) = self.belt_slack_m.filter(|&sl| sl > crate::limits::MAX_BELT_SLACK_M) {
-            let why = format!("{} m is beyond {} m of slack (limits::MAX_BELT_SLACK_M): such a belt restrains nothing", crate::units::readable(sl), crate::limits::MAX_BELT_SLACK_M);
+            let why = format!(
+                "{} m is beyond {} m of slack (limits::MAX_BELT_SLACK_M): such a belt restrains nothing",
+                crate::units::readable(sl),
+                crate::limits::MAX_BELT_SLACK_M
+            );
             return Err(Error::invalid(src, "belt_slack_m", why));
         }
         for (f, d) in ["anchor_dx_m", "anchor_dy_m", "anchor_dz_m"].iter().zip(self.anchor_offset_m) {

@@ -141,7 +141,8 @@ fn header_design(header: &str) -> Option<Design> {
         if let Some(v) = line.strip_prefix("# vary: ") {
             factors.push(parse_vary(v).ok()?);
         }
-        if let Some((path, sum)) = line.strip_prefix("# input: plan ").and_then(|r| r.rsplit_once(" sha256=")) {
+        if let Some((path, sum)) = line.strip_prefix("# input: plan ").and_then(|r| r.rsplit_once(" sha256="))
+        {
             let bytes = std::fs::read(path).ok()?;
             if sha256_hex(&bytes) != sum {
                 return None;

@@ -151,7 +151,9 @@ pub(crate) fn failures(failed: usize, runs: usize) -> Result<()> {
     if failed == 0 {
         return Ok(());
     }
-    Err(Error::Numerical(format!("{failed} of {runs} runs failed (their rows in summary.csv carry the error)")))
+    Err(Error::Numerical(format!(
+        "{failed} of {runs} runs failed (their rows in summary.csv carry the error)"
+    )))
 }
 
 /// Whether row `line` records a failed run (its status cell is not `ok`); `cols` as [`columns`] gives.

@@ -35,7 +35,13 @@ pub(super) fn harness(
         )?;
         if slack.si > crate::limits::MAX_BELT_SLACK_M {
             let max = crate::limits::MAX_BELT_SLACK_M;
-            return Err(ctx.err(&slack.field, format!("{} is beyond {max} m of slack (limits::MAX_BELT_SLACK_M): such a belt restrains nothing", slack.as_written())));
+            return Err(ctx.err(
+                &slack.field,
+                format!(
+                    "{} is beyond {max} m of slack (limits::MAX_BELT_SLACK_M): such a belt restrains nothing",
+                    slack.as_written()
+                ),
+            ));
         }
         let mut points = Vec::with_capacity(belt.points.len());
         for (k, p) in belt.points.iter().enumerate() {

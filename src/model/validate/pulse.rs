@@ -31,12 +31,16 @@ pub(super) fn pulse(ctx: &Ctx, p: &PulseSpec) -> Result<Pulse> {
             }
             if rows.len() > MAX_SAMPLES {
                 let n = rows.len();
-                return Err(ctx.err("pulse.rows_s_g_deg_s2", format!("{n} rows; at most {MAX_SAMPLES} (limits::MAX_SAMPLES)")));
+                return Err(ctx.err(
+                    "pulse.rows_s_g_deg_s2",
+                    format!("{n} rows; at most {MAX_SAMPLES} (limits::MAX_SAMPLES)"),
+                ));
             }
             for (k, r) in rows.iter().enumerate() {
                 let g = (r[1] * r[1] + r[2] * r[2] + r[3] * r[3]).sqrt();
-                magnitude(g, MAX_SEAT_ACCEL_G, "g", "MAX_SEAT_ACCEL_G")
-                    .map_err(|m| ctx.err(format!("pulse.rows_s_g_deg_s2[{k}]"), format!("acceleration {m}")))?;
+                magnitude(g, MAX_SEAT_ACCEL_G, "g", "MAX_SEAT_ACCEL_G").map_err(|m| {
+                    ctx.err(format!("pulse.rows_s_g_deg_s2[{k}]"), format!("acceleration {m}"))
+                })?;
             }
             let times: Vec<f64> = rows.iter().map(|r| r[0]).collect();
             check_grid(&times).map_err(|m| ctx.err("pulse.rows_s_g_deg_s2", m))?;
@@ -89,7 +93,8 @@ pub(super) fn pulse(ctx: &Ctx, p: &PulseSpec) -> Result<Pulse> {
                 }
             }
             for (name, v) in [("peak_g", q.peak_g), ("sustain_g", q.sustain_g)] {
-                magnitude(v, MAX_SEAT_ACCEL_G, "g", "MAX_SEAT_ACCEL_G").map_err(|m| ctx.err(format!("pulse.{name}"), m))?;
+                magnitude(v, MAX_SEAT_ACCEL_G, "g", "MAX_SEAT_ACCEL_G")
+                    .map_err(|m| ctx.err(format!("pulse.{name}"), m))?;
             }
             if q.peak_g <= 0.0 {
                 return Err(ctx.err("pulse.peak_g", format!("must be > 0, got {}", q.peak_g)));

@@ -28,7 +28,9 @@ pub(super) fn ellipsoid(
 ) -> Result<Ellipsoid> {
     let axes = ctx.pick(path, ("semi_axes_in", e.semi_axes_in), INCH, ("semi_axes_m", e.semi_axes_m))?;
     if let Some(i) = (0..3).find(|&i| axes.si[i] <= 0.0) {
-        return Err(ctx.err(&axes.field, format!("semi-axes must be > 0, got {}", axes.component_as_written(i))));
+        return Err(
+            ctx.err(&axes.field, format!("semi-axes must be > 0, got {}", axes.component_as_written(i)))
+        );
     }
     if let Some(i) = (0..3).find(|&i| axes.si[i] > MAX_SEMI_AXIS_M) {
         return Err(ctx.err(
