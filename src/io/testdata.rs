@@ -174,12 +174,15 @@ fn parse(src: &str, name: &str, text: &str, need_response: bool) -> Result<TestR
         }
         t.push(ti);
         let a = get(&seat, "seat_accel")?;
-        if let Err(why) = crate::limits::magnitude(a / G, MAX_SEAT_ACCEL_G, "g", "MAX_SEAT_ACCEL_G") {
+        if a.abs() > MAX_SEAT_ACCEL_G * G {
             let written = rec.get(seat.index).unwrap_or_default();
             return Err(Error::input_at(
                 src,
                 line,
-                format!("`seat_accel`: {written} {} is no seat pulse: {why}", seat.unit),
+                format!(
+                    "`seat_accel`: {written} {} is beyond the {MAX_SEAT_ACCEL_G} g of any seat pulse (limits::MAX_SEAT_ACCEL_G)",
+                    seat.unit
+                ),
             ));
         }
         sa.push(a);

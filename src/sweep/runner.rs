@@ -231,6 +231,11 @@ pub fn run_sweep(sw: &Sweep, progress: bool) -> Result<Outcome> {
     if let Some(p) = built.iter().position(|b| b.as_ref().is_err_and(|e| e.exit_code() == 2)) {
         let run = pending[p].1;
         if let Some(Err(e)) = built.into_iter().nth(p) {
+            // the base scenario's own error (every run has it) is not the varied values'
+            let base = sw.base.validate(&sw.src).and_then(|_| build(&sw.base, &sw.src));
+            if base.as_ref().is_err_and(|b| b.to_string() == e.to_string()) {
+                return Err(e);
+            }
             return Err(in_run(run, e));
         }
         return Err(Error::Numerical(format!("run {}: its build error went missing", run.name())));
@@ -354,7 +359,9 @@ pub fn run_sweep(sw: &Sweep, progress: bool) -> Result<Outcome> {
         n_failed += usize::from(line.split(',').nth(1 + r.values.len()).is_some_and(|s| s != "ok"));
         text.push_str(&line);
     }
-    write_atomic(&sw.out.join("summary.csv"), text.as_bytes())?;
+    // the picture first: `summary.csv` is written last, so that a sweep that fails on the way (a full
+    // disk) never leaves a summary that looks complete
     crate::sweep::plot::draw_summary(&text, &sw.out.join("summary.png"))?;
+    write_atomic(&sw.out.join("summary.csv"), text.as_bytes())?;
     Ok(Outcome { runs: runs.len(), skipped, settles: keys.len(), failed: n_failed })
 }
