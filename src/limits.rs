@@ -1,7 +1,10 @@
-//! Bounds on the sizes egress computes from user input (steps, samples, rates, durations), checked
-//! before anything is allocated, so a mistyped duration is refused (exit 2, with the size asked for and
-//! the limit) instead of exhausting memory. The limits sit far above every real use: a seat pulse is
-//! a fraction of a second, a test record a few seconds at 10-20 kHz.
+//! Bounds on the sizes egress computes from user input (steps, samples, rates, durations, the
+//! seat-motion grid, rows, runs, segments), checked before anything is allocated, so a mistyped
+//! duration is refused (exit 2, with the size asked for and the limit) instead of exhausting memory;
+//! and upper bounds on the physical inputs (segment masses, ellipsoid sizes, seat accelerations,
+//! friction, belt slack, anchor moves), each justified below by what it guards, so that a unit
+//! mistake is refused on input instead of running to nonsense. The limits sit far above every real
+//! use: a seat pulse is a fraction of a second, a test record a few seconds at 10-20 kHz.
 
 use crate::{Error, Result};
 

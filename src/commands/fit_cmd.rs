@@ -101,6 +101,12 @@ fn refuse_duplicate_names(files: &[PathBuf], series: &[FitSeries]) -> Result<()>
 fn load_series(path: &Path, flags: &ReduceFlags) -> Result<FitSeries> {
     let rec = read_csv(path)?;
     let src = path.display().to_string();
+    if let (Some(flag), Some(_)) = (flags.given(), &rec.cg_disp_m) {
+        return Err(Error::input(
+            flag,
+            format!("applies to a raw accelerometer pair, and {src} gives a C.G. curve (`cg_disp`), fitted as it is"),
+        ));
+    }
     if let Some(d) = &rec.cg_disp_m {
         return FitSeries::from_samples(&rec.name, &rec.time_s, &rec.seat_accel_mps2, d)
             .map_err(|e| relabel(e, &src));

@@ -22,6 +22,17 @@ pub struct ReduceFlags {
 }
 
 impl ReduceFlags {
+    /// The first of these flags given, if any (for refusing them on input they do not apply to).
+    pub fn given(&self) -> Option<&'static str> {
+        if self.remove_pretrigger_mean {
+            Some("--remove-pretrigger-mean")
+        } else if self.cfc.is_some() {
+            Some("--cfc")
+        } else {
+            None
+        }
+    }
+
     /// The library options.
     pub fn options(&self) -> Result<ReduceOptions> {
         let cfc = match self.cfc {

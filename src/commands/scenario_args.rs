@@ -71,6 +71,18 @@ impl OverrideArgs {
         self.apply_checked(spec)
     }
 
+    /// Refuse `--allow-unsettled` for a run with no settle to allow (`settle_s = 0`: `--no-settle`, or an
+    /// ATB deck run as ATB does): the flag would be silently ignored.
+    pub fn refuse_without_settle(&self, spec: &ScenarioSpec) -> Result<()> {
+        if self.allow_unsettled && spec.settle_s == 0.0 {
+            return Err(Error::input(
+                "--allow-unsettled",
+                "applies to the 1 g settle, and this run has none (settle_s = 0: --no-settle, or an --atb deck without --set settle_s=...)",
+            ));
+        }
+        Ok(())
+    }
+
     /// [`Self::apply`] once the caller has checked [`Self::given`] (with its own settings).
     fn apply_checked(&self, spec: &mut ScenarioSpec) -> Result<()> {
         if self.allow_unsettled {
@@ -259,6 +271,7 @@ impl RunArgs {
             }
         };
         self.base.apply(&mut spec)?;
+        self.base.overrides.refuse_without_settle(&spec)?;
         Ok((spec, src))
     }
 }

@@ -100,6 +100,7 @@ fn plot(a: &PlotArgs) -> Result<()> {
     check_plot_path(&a.out)?;
     let mut spec = ScenarioSpec::default_for(a.occupant.name(), &a.seat);
     a.overrides.apply(&mut spec)?;
+    a.overrides.refuse_without_settle(&spec)?;
     let sc0 = build(&spec, &a.seat)?;
     let (sc, st) = settle(&sc0, spec.settle_max_s)?;
     st.require_rest(spec.allow_unsettled)?;

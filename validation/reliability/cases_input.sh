@@ -69,6 +69,9 @@ t "loop --sigma-accel on records with a pre-trigger window" 2 "--sigma-accel: ap
 t "fit: the same file twice" 2 "\./good.csv: given twice \(also as argument 1, good.csv\)" -- "$EG" fit good.csv ./good.csv --weight-lb 145
 t "loop: the same file twice" 2 "raw.csv: given twice" -- "$EG" loop raw.csv raw.csv --weight-lb 145
 t "loop --effects with a repeated entry" 2 "--effects.*.stiffening. is given twice" -- "$EG" loop raw.csv --weight-lb 145 --effects stiffening,hysteresis,stiffening
+t "simulate --allow-unsettled --no-settle" 2 "--allow-unsettled: applies to the 1 g settle, and this run has none" --absent i8 -- "$EG" simulate --allow-unsettled "${QUICKRUN[@]}" --out i8
+t "simulate --atb DECK --allow-unsettled (the deck runs with no settle)" 2 "--allow-unsettled: applies to the 1 g settle" --absent i8 -- "$EG" simulate --atb "$ROOT/validation/atb/decks/ejection.lin" --allow-unsettled --duration 0.001 --out i8
+t "fit --cfc on a C.G. curve" 2 "--cfc: applies to a raw accelerometer pair, and good.csv gives a C.G. curve" -- "$EG" fit good.csv --weight-lb 145 --cfc 60
 
 # ---------------------------------------------------------------- 5. outputs checked before the run
 section "issue 23: every output path (its extension included) is checked before the run: no other output written"
