@@ -21,6 +21,10 @@ assert m, "semi_axes_in not found"
 open("axis_huge.ron", "w").write(text[:m.start()] + "semi_axes_in: (1000.0, 5.0, 5.0)" + text[m.end():])
 open("axis_neg.ron", "w").write(text[:m.start()] + "semi_axes_in: (-2.0, 5.0, 5.0)" + text[m.end():])
 PY
+# the ACES II seat with a contact friction coefficient of 50 and a belt-point one of 99
+sed 's/name: "FRICTION FUNC.", x_unit: In, y_unit: Dimensionless, form: Constant(0.5)/name: "FRICTION FUNC.", x_unit: In, y_unit: Dimensionless, form: Constant(50.0)/' "$ROOT/seats/aces2.ron" > friction50.ron
+sed 's/form: Constant(0.99), d4: 0.99)/form: Constant(0.99), d4: 99.0)/' "$ROOT/seats/aces2.ron" > beltfriction99.ron
+grep -q "Constant(50.0)" friction50.ron && grep -q "d4: 99.0" beltfriction99.ron || { echo "fixture friction: not edited" >&2; exit 1; }
 # a sweep of two runs, one of which fails (its fit cannot bottom), as two shards
 "$EG" sweep --vary pulse_scale=0.5,1 "${QUICKRUN[@]}" --shard 1/2 --out sh1 > /dev/null 2>&1
 "$EG" sweep --vary pulse_scale=0.5,1 "${QUICKRUN[@]}" --shard 2/2 --out sh2 > /dev/null 2>&1
@@ -44,6 +48,8 @@ t "simulate: a segment of 1e300 lb" 2 "mass1e300.ron.*segments\[0\].weight_lb.*1
 t "simulate: an ellipsoid semi-axis of 1000 in" 2 "axis_huge.ron.*semi_axes_in.*1000 in.*MAX_SEMI_AXIS_M" --absent i1 -- "$EG" simulate --occupant axis_huge.ron "${QUICKRUN[@]}" --out i1
 t "simulate --set belt_slack_in=1e308" 2 "belt_slack_in.*1e308 in.*MAX_BELT_SLACK_M" --absent i1 -- "$EG" simulate --set belt_slack_in=1e308 --out i1
 t "simulate --set belt_slack_m=5" 2 "belt_slack_m.*5 m.*MAX_BELT_SLACK_M" --absent i1 -- "$EG" simulate --set belt_slack_m=5 --out i1
+t "simulate: a contact friction coefficient of 50" 2 "friction50.ron.*plane_contacts.*function 14.s coefficient 50.*MAX_FRICTION" --absent i1 -- "$EG" simulate --seat friction50.ron "${QUICKRUN[@]}" --out i1
+t "simulate: a belt-point friction coefficient of 99" 2 "beltfriction99.ron.*points\[1\].friction.*is 99.*MAX_FRICTION" --absent i1 -- "$EG" simulate --seat beltfriction99.ron "${QUICKRUN[@]}" --out i1
 t "simulate --set anchor_dz_m=-3" 2 "anchor_dz_m.*-3 m.*MAX_ANCHOR_MOVE_M" --absent i1 -- "$EG" simulate --set anchor_dz_m=-3 --out i1
 
 # ---------------------------------------------------------------- 2. input errors exit 2

@@ -59,7 +59,14 @@ pub(super) fn law(seat: &Seat, seat_src: &str, l: &BodyLaw, scale: f64) -> Resul
 }
 
 pub(super) fn friction(seat: &Seat, fr: Option<usize>) -> Result<Friction> {
-    Friction::atb(fr.map_or(0.0, |i| seat.functions[i].form.eval(0.0)))
+    let mu = fr.map_or(0.0, |i| seat.functions[i].form.eval(0.0));
+    if let (Some(i), Err(m)) =
+        (fr, crate::limits::magnitude(mu, crate::limits::MAX_FRICTION, "", "MAX_FRICTION"))
+    {
+        let id = seat.functions[i].id;
+        return Err(crate::Error::input("friction", format!("function {id}'s coefficient {m}")));
+    }
+    Friction::atb(mu)
 }
 
 pub(super) fn spring(s: &BodySpring) -> Result<AngularSpring> {
