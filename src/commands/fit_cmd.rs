@@ -56,9 +56,9 @@ pub struct FitArgs {
     pub model: ModelKind,
     #[command(flatten)]
     pub mass: MassArgs,
-    /// How the damping ratio applies to the bilinear phases.
-    #[arg(long, value_enum, default_value_t = DampingMode::RatioEachPhase)]
-    pub damping: DampingMode,
+    /// How the damping ratio applies to the bilinear phases (default ratio-each-phase; bilinear only).
+    #[arg(long, value_enum)]
+    pub damping: Option<DampingMode>,
     #[command(flatten)]
     pub reduce: ReduceFlags,
     /// Print the report as one JSON object on stdout (no table).
@@ -196,7 +196,13 @@ pub fn run(a: &FitArgs) -> Result<()> {
     if a.curves.is_some() {
         refuse_duplicate_names(&a.files, &series)?;
     }
-    let (kind, damping) = (a.model, a.damping);
+    if let (Some(_), ModelKind::Linear) = (a.damping, a.model) {
+        return Err(Error::input(
+            "--damping",
+            "applies to the bilinear model's two phases, not to --model linear",
+        ));
+    }
+    let (kind, damping) = (a.model, a.damping.unwrap_or(DampingMode::RatioEachPhase));
     let rep = fit(&series, mass, kind, &FitOptions { damping, ..FitOptions::default() })?;
     if a.json {
         println!("{}", serde_json::to_string_pretty(&rep).map_err(|e| Error::Numerical(e.to_string()))?);

@@ -31,9 +31,9 @@ pub struct LoopArgs {
     /// Declared baseline model: `bilinear` (default) or `linear`.
     #[arg(long, default_value = "bilinear")]
     pub baseline: String,
-    /// Bilinear damping: `ratio-each-phase` (default) or `one-coefficient`.
-    #[arg(long, default_value = "ratio-each-phase")]
-    pub damping: String,
+    /// Bilinear damping: `ratio-each-phase` (default) or `one-coefficient` (bilinear baseline only).
+    #[arg(long)]
+    pub damping: Option<String>,
     /// Candidate effects (comma separated; default: the whole library).
     #[arg(long, value_delimiter = ',')]
     pub effects: Vec<String>,
@@ -85,7 +85,13 @@ pub fn run(args: &LoopArgs) -> Result<()> {
             ))
         }
     };
-    let damping = match args.damping.as_str() {
+    if args.damping.is_some() && kind == ModelKind::Linear {
+        return Err(Error::input(
+            "--damping",
+            "applies to the bilinear baseline's two phases, not to --baseline linear",
+        ));
+    }
+    let damping = match args.damping.as_deref().unwrap_or("ratio-each-phase") {
         "ratio-each-phase" => DampingMode::RatioEachPhase,
         "one-coefficient" => DampingMode::OneCoefficient,
         o => {

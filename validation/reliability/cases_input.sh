@@ -77,6 +77,8 @@ t "loop: the same file twice" 2 "raw.csv: given twice" -- "$EG" loop raw.csv raw
 t "loop --effects with a repeated entry" 2 "--effects.*.stiffening. is given twice" -- "$EG" loop raw.csv --weight-lb 145 --effects stiffening,hysteresis,stiffening
 t "simulate --allow-unsettled --no-settle" 2 "--allow-unsettled: applies to the 1 g settle, and this run has none" --absent i8 -- "$EG" simulate --allow-unsettled "${QUICKRUN[@]}" --out i8
 t "simulate --atb DECK --allow-unsettled (the deck runs with no settle)" 2 "--allow-unsettled: applies to the 1 g settle" --absent i8 -- "$EG" simulate --atb "$ROOT/validation/atb/decks/ejection.lin" --allow-unsettled --duration 0.001 --out i8
+t "fit --model linear --damping one-coefficient" 2 "--damping: applies to the bilinear model.s two phases, not to --model linear" -- "$EG" fit good.csv --weight-lb 145 --model linear --damping one-coefficient
+t "loop --baseline linear --damping one-coefficient" 2 "--damping: applies to the bilinear baseline.s two phases" -- "$EG" loop good.csv --weight-lb 145 --baseline linear --damping one-coefficient
 t "fit --cfc on a C.G. curve" 2 "--cfc: applies to a raw accelerometer pair, and good.csv gives a C.G. curve" -- "$EG" fit good.csv --weight-lb 145 --cfc 60
 
 # ---------------------------------------------------------------- 5. outputs checked before the run
