@@ -6,11 +6,12 @@ use crate::commands::reduce_cmd::ReduceFlags;
 use crate::fit::problem::FitSeries;
 use crate::fit::report::FitReport;
 use crate::fit::{fit, FitOptions};
+use crate::io::input::refuse_same_file_twice;
 use crate::io::testdata::{cg_csv, read_csv};
-use crate::io::write::{write_atomic, write_json, RunDir};
+use crate::io::write::{check_output_dir, check_output_file, write_atomic, write_json, RunDir};
 use crate::lumped::model::DampingMode;
 use crate::lumped::model::ModelKind;
-use crate::plot::{draw, Chart, Line};
+use crate::plot::{check_plot_path, draw, Chart, Line};
 use crate::signal::reduce::reduce;
 use crate::units::{INCH, LB_MASS};
 use crate::{Error, Result};
@@ -56,9 +57,9 @@ pub struct FitArgs {
     pub model: ModelKind,
     #[command(flatten)]
     pub mass: MassArgs,
-    /// How the damping ratio applies to the bilinear phases.
-    #[arg(long, value_enum, default_value_t = DampingMode::RatioEachPhase)]
-    pub damping: DampingMode,
+    /// How the damping ratio applies to the bilinear phases (default ratio-each-phase; bilinear only).
+    #[arg(long, value_enum)]
+    pub damping: Option<DampingMode>,
     #[command(flatten)]
     pub reduce: ReduceFlags,
     /// Print the report as one JSON object on stdout (no table).
@@ -101,6 +102,12 @@ fn refuse_duplicate_names(files: &[PathBuf], series: &[FitSeries]) -> Result<()>
 fn load_series(path: &Path, flags: &ReduceFlags) -> Result<FitSeries> {
     let rec = read_csv(path)?;
     let src = path.display().to_string();
+    if let (Some(flag), Some(_)) = (flags.given(), &rec.cg_disp_m) {
+        return Err(Error::input(
+            flag,
+            format!("applies to a raw accelerometer pair, and {src} gives a C.G. curve (`cg_disp`), fitted as it is"),
+        ));
+    }
     if let Some(d) = &rec.cg_disp_m {
         return FitSeries::from_samples(&rec.name, &rec.time_s, &rec.seat_accel_mps2, d)
             .map_err(|e| relabel(e, &src));
@@ -174,11 +181,29 @@ pub fn print_table(r: &FitReport) {
 /// Run the command.
 pub fn run(a: &FitArgs) -> Result<()> {
     let mass = a.mass.mass_kg()?;
+    refuse_same_file_twice(&a.files)?;
+    for (flag, p) in [("--report", &a.report), ("--params-out", &a.params_out)] {
+        if let Some(p) = p {
+            check_output_file(flag, p, &[])?;
+        }
+    }
+    if let Some(p) = &a.plot {
+        check_plot_path(p)?;
+    }
+    if let Some(d) = &a.curves {
+        check_output_dir(d)?;
+    }
     let series = a.files.iter().map(|p| load_series(p, &a.reduce)).collect::<Result<Vec<_>>>()?;
     if a.curves.is_some() {
         refuse_duplicate_names(&a.files, &series)?;
     }
-    let (kind, damping) = (a.model, a.damping);
+    if let (Some(_), ModelKind::Linear) = (a.damping, a.model) {
+        return Err(Error::input(
+            "--damping",
+            "applies to the bilinear model's two phases, not to --model linear",
+        ));
+    }
+    let (kind, damping) = (a.model, a.damping.unwrap_or(DampingMode::RatioEachPhase));
     let rep = fit(&series, mass, kind, &FitOptions { damping, ..FitOptions::default() })?;
     if a.json {
         println!("{}", serde_json::to_string_pretty(&rep).map_err(|e| Error::Numerical(e.to_string()))?);

@@ -3,8 +3,8 @@
 use std::path::PathBuf;
 
 use crate::io::testdata::{cg_csv, read_csv};
-use crate::io::write::write_atomic;
-use crate::plot::{draw, Chart, Line};
+use crate::io::write::{check_output_file, write_atomic};
+use crate::plot::{check_plot_path, draw, Chart, Line};
 use crate::signal::cfc::Cfc;
 use crate::signal::reduce::{reduce, ReduceOptions};
 use crate::units::INCH;
@@ -22,6 +22,17 @@ pub struct ReduceFlags {
 }
 
 impl ReduceFlags {
+    /// The first of these flags given, if any (for refusing them on input they do not apply to).
+    pub fn given(&self) -> Option<&'static str> {
+        if self.remove_pretrigger_mean {
+            Some("--remove-pretrigger-mean")
+        } else if self.cfc.is_some() {
+            Some("--cfc")
+        } else {
+            None
+        }
+    }
+
     /// The library options.
     pub fn options(&self) -> Result<ReduceOptions> {
         let cfc = match self.cfc {
@@ -54,6 +65,10 @@ pub struct ReduceArgs {
 
 /// Run the command.
 pub fn run(a: &ReduceArgs) -> Result<()> {
+    check_output_file("--out", &a.out, &[])?;
+    if let Some(p) = &a.plot {
+        check_plot_path(p)?;
+    }
     let rec = read_csv(&a.input)?;
     let src = a.input.display().to_string();
     let occ = rec.occupant_accel_mps2.as_ref().ok_or_else(|| {

@@ -40,6 +40,8 @@ pub struct LumpedSpec {
     pub damping: DampingMode,
 }
 
+/// The SI value of whichever of `field_a` (in its unit, times `scale_a`) and `field_b` (SI) is given,
+/// that field's name, and the value as written there.
 fn one_of(
     src: &str,
     field_a: &str,
@@ -47,10 +49,10 @@ fn one_of(
     field_b: &str,
     b: Option<f64>,
     scale_a: f64,
-) -> Result<(f64, String)> {
+) -> Result<(f64, String, f64)> {
     match (a, b) {
-        (Some(v), None) => Ok((v * scale_a, field_a.to_string())),
-        (None, Some(v)) => Ok((v, field_b.to_string())),
+        (Some(v), None) => Ok((v * scale_a, field_a.to_string(), v)),
+        (None, Some(v)) => Ok((v, field_b.to_string(), v)),
         (Some(_), Some(_)) => {
             Err(Error::invalid(src, field_a, format!("give either `{field_a}` or `{field_b}`, not both")))
         }
@@ -60,10 +62,13 @@ fn one_of(
     }
 }
 
-fn positive(src: &str, field: &str, v: f64) -> Result<f64> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
+/// `si` if finite and > 0, else an error quoting `written` (the value as the file gives it) in the
+/// unit `field` names.
+fn positive(src: &str, field: &str, si: f64, written: f64) -> Result<f64> {
+    if si.is_finite() && si > 0.0 {
+        Ok(si)
     } else {
+        let v = crate::units::as_written(field, written);
         Err(Error::invalid(src, field, format!("must be a finite number > 0, got {v}")))
     }
 }
@@ -77,15 +82,15 @@ impl LumpedModel {
         damping_ratio: f64,
         damping: DampingMode,
     ) -> Result<Self> {
-        positive(src, "mass_kg", mass_kg)?;
+        positive(src, "mass_kg", mass_kg, mass_kg)?;
         match spring {
             Spring { k1: k, bottoming: None } => {
-                positive(src, "k_N_per_m", k)?;
+                positive(src, "k_N_per_m", k, k)?;
             }
             Spring { k1, bottoming: Some(Bottoming { k2, dbot }) } => {
-                positive(src, "k1_N_per_m", k1)?;
-                positive(src, "k2_N_per_m", k2)?;
-                positive(src, "dbot_m", dbot)?;
+                positive(src, "k1_N_per_m", k1, k1)?;
+                positive(src, "k2_N_per_m", k2, k2)?;
+                positive(src, "dbot_m", dbot, dbot)?;
             }
         }
         if !(damping_ratio.is_finite() && damping_ratio >= 0.0) {
@@ -136,8 +141,8 @@ impl LumpedModel {
 
     /// Validate a parsed spec; `src` names the file in errors.
     pub fn from_spec(src: &str, spec: &LumpedSpec) -> Result<Self> {
-        let (mass, mfield) = one_of(src, "weight_lb", spec.weight_lb, "mass_kg", spec.mass_kg, LB_MASS)?;
-        positive(src, &mfield, mass)?;
+        let (mass, mfield, mw) = one_of(src, "weight_lb", spec.weight_lb, "mass_kg", spec.mass_kg, LB_MASS)?;
+        positive(src, &mfield, mass, mw)?;
         let s = &spec.spring;
         let own = SpringSpec::fields(s.kind);
         if let Some((field, _)) = s.given().into_iter().find(|(f, _)| !own.contains(f)) {
@@ -149,7 +154,7 @@ impl LumpedModel {
         }
         let spring = match s.kind {
             ModelKind::Linear => {
-                let (k, f) = one_of(
+                let (k, f, kw) = one_of(
                     src,
                     "spring.k_lb_per_in",
                     s.k_lb_per_in,
@@ -157,12 +162,12 @@ impl LumpedModel {
                     s.k_n_per_m,
                     LBF_PER_IN,
                 )?;
-                Spring::linear(positive(src, &f, k)?)
+                Spring::linear(positive(src, &f, k, kw)?)
             }
             ModelKind::Bilinear => {
                 let (k1_lb_per_in, k1_n_per_m, k2_lb_per_in, k2_n_per_m, dbot_in, dbot_m) =
                     (&s.k1_lb_per_in, &s.k1_n_per_m, &s.k2_lb_per_in, &s.k2_n_per_m, &s.dbot_in, &s.dbot_m);
-                let (k1, f1) = one_of(
+                let (k1, f1, w1) = one_of(
                     src,
                     "spring.k1_lb_per_in",
                     *k1_lb_per_in,
@@ -170,7 +175,7 @@ impl LumpedModel {
                     *k1_n_per_m,
                     LBF_PER_IN,
                 )?;
-                let (k2, f2) = one_of(
+                let (k2, f2, w2) = one_of(
                     src,
                     "spring.k2_lb_per_in",
                     *k2_lb_per_in,
@@ -178,8 +183,8 @@ impl LumpedModel {
                     *k2_n_per_m,
                     LBF_PER_IN,
                 )?;
-                let (d, f3) = one_of(src, "spring.dbot_in", *dbot_in, "spring.dbot_m", *dbot_m, INCH)?;
-                Spring::bilinear(positive(src, &f1, k1)?, positive(src, &f2, k2)?, positive(src, &f3, d)?)
+                let (d, f3, w3) = one_of(src, "spring.dbot_in", *dbot_in, "spring.dbot_m", *dbot_m, INCH)?;
+                Spring::bilinear(positive(src, &f1, k1, w1)?, positive(src, &f2, k2, w2)?, positive(src, &f3, d, w3)?)
             }
         };
         LumpedModel::new(src, mass, spring, spec.damping_ratio, spec.damping)
