@@ -25,6 +25,23 @@ PY
 sed 's/name: "FRICTION FUNC.", x_unit: In, y_unit: Dimensionless, form: Constant(0.5)/name: "FRICTION FUNC.", x_unit: In, y_unit: Dimensionless, form: Constant(50.0)/' "$ROOT/seats/aces2.ron" > friction50.ron
 sed 's/form: Constant(0.99), d4: 0.99)/form: Constant(0.99), d4: 99.0)/' "$ROOT/seats/aces2.ron" > beltfriction99.ron
 grep -q "Constant(50.0)" friction50.ron && grep -q "d4: 99.0" beltfriction99.ron || { echo "fixture friction: not edited" >&2; exit 1; }
+# the GEBOD occupant with its segment list written seven times (105 segments)
+python3 - "$ROOT/occupants/gebod-50m.ron" <<'PY'
+import sys
+text = open(sys.argv[1]).read()
+i = text.index("segments: [") + len("segments: [")
+depth, j = 1, i
+while depth:  # the matching `]`, past comments and strings
+    c = text[j]
+    if text.startswith("//", j):
+        j = text.index("\n", j); continue
+    if c == '"':
+        j = text.index('"', j + 1) + 1; continue
+    depth += {"[": 1, "]": -1}.get(c, 0); j += 1
+body = text[i:j - 1].rstrip()
+body += "" if body.endswith(",") else ","
+open("segments105.ron", "w").write(text[:i] + body * 7 + text[j - 1:])
+PY
 # a sweep of two runs, one of which fails (its fit cannot bottom), as two shards
 "$EG" sweep --vary pulse_scale=0.5,1 "${QUICKRUN[@]}" --shard 1/2 --out sh1 > /dev/null 2>&1
 "$EG" sweep --vary pulse_scale=0.5,1 "${QUICKRUN[@]}" --shard 2/2 --out sh2 > /dev/null 2>&1
@@ -46,6 +63,7 @@ t "dri --tower with a 1e5 g peak" 2 "peak_g.*MAX_SEAT_ACCEL_G" -- "$EG" dri --to
 t "simulate --set pulse_scale=1000 (ACES II pulse past 500 g)" 2 "pulse_scale.*factor 1000.*MAX_SEAT_ACCEL_G" --absent i1 -- "$EG" simulate --set pulse_scale=1000 "${QUICKRUN[@]}" --out i1
 t "simulate: a segment of 1e300 lb" 2 "mass1e300.ron.*segments\[0\].weight_lb.*1e300 lb.*MAX_SEGMENT_MASS_KG" --absent i1 -- "$EG" simulate --occupant mass1e300.ron "${QUICKRUN[@]}" --out i1
 t "simulate: an ellipsoid semi-axis of 1000 in" 2 "axis_huge.ron.*semi_axes_in.*1000 in.*MAX_SEMI_AXIS_M" --absent i1 -- "$EG" simulate --occupant axis_huge.ron "${QUICKRUN[@]}" --out i1
+t "simulate: an occupant of 105 segments" 2 "segments105.ron.*segments.*105 segments; at most 100 .limits::MAX_SEGMENTS" --absent i1 -- "$EG" simulate --occupant segments105.ron "${QUICKRUN[@]}" --out i1
 t "simulate --set belt_slack_in=1e308" 2 "belt_slack_in.*1e308 in.*MAX_BELT_SLACK_M" --absent i1 -- "$EG" simulate --set belt_slack_in=1e308 --out i1
 t "simulate --set belt_slack_m=5" 2 "belt_slack_m.*5 m.*MAX_BELT_SLACK_M" --absent i1 -- "$EG" simulate --set belt_slack_m=5 --out i1
 t "simulate: a contact friction coefficient of 50" 2 "friction50.ron.*plane_contacts.*function 14.s coefficient 50.*MAX_FRICTION" --absent i1 -- "$EG" simulate --seat friction50.ron "${QUICKRUN[@]}" --out i1
