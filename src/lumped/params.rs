@@ -184,7 +184,11 @@ impl LumpedModel {
                     LBF_PER_IN,
                 )?;
                 let (d, f3, w3) = one_of(src, "spring.dbot_in", *dbot_in, "spring.dbot_m", *dbot_m, INCH)?;
-                Spring::bilinear(positive(src, &f1, k1, w1)?, positive(src, &f2, k2, w2)?, positive(src, &f3, d, w3)?)
+                Spring::bilinear(
+                    positive(src, &f1, k1, w1)?,
+                    positive(src, &f2, k2, w2)?,
+                    positive(src, &f3, d, w3)?,
+                )
             }
         };
         LumpedModel::new(src, mass, spring, spec.damping_ratio, spec.damping)
