@@ -8,6 +8,7 @@ pub mod io;
 pub mod limits;
 pub mod numerics;
 pub mod plot;
+pub mod progress;
 pub mod signal;
 pub mod units;
 

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use crate::fit::problem::ModelKind;
 use crate::io::testdata::read_csv;
 use crate::lumped::model::DampingMode;
+use crate::progress::Progress;
 use crate::residual::curve::options::LoopOptions;
 use crate::residual::curve::report::{plot_residuals, table};
 use crate::residual::curve::{prepare, run_loop};
@@ -125,11 +126,14 @@ pub fn run(args: &LoopArgs) -> Result<()> {
         k_max: args.k_max,
         library,
         assumed_sigma_mps2: args.sigma_accel,
+        // on stderr: a bar on a terminal, plain lines otherwise
+        progress: Progress::stderr("egress loop", 0),
         ..LoopOptions::default()
     };
     let records = args.files.iter().map(|f| read_csv(f)).collect::<Result<Vec<_>>>()?;
     let tests = prepare(&records, &o)?;
     let report = run_loop(tests, mass, &o)?;
+    o.progress.finish();
     if let Some(dir) = &args.out {
         let out = crate::io::write::RunDir::begin(dir)?;
         crate::io::write::write_json(&out.path().join("loop.json"), &report)?;

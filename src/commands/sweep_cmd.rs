@@ -1,7 +1,6 @@
 //! `egress sweep`: many `simulate` runs over a design of `--set` values, in parallel, one row each
 //! in `summary.csv`.
 
-use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use crate::commands::scenario_args::{RunArgs, ScenarioArgs};
@@ -103,7 +102,8 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         set: a.base.overrides.set.clone(),
         files,
     };
-    let progress = std::io::stderr().is_terminal();
+    // on stderr: a bar on a terminal, plain lines otherwise (a Slurm log)
+    let progress = true;
     let outcome = match a.jobs {
         Some(n) => rayon::ThreadPoolBuilder::new()
             .num_threads(n as usize)

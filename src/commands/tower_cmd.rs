@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use crate::fit::problem::ModelKind;
 use crate::io::write::{write_atomic, write_json};
 use crate::plot::{draw, Chart, Line};
+use crate::progress::Progress;
 use crate::residual::effects::Effect;
 use crate::residual::tower::{curve, rows, run_tower_loop, TowerOptions, TowerReport, FEATURES};
 use crate::units::INCH;
@@ -163,10 +164,13 @@ pub fn run(a: &TowerArgs) -> Result<()> {
         unknown_group: a.unknown_group.clone(),
         baseline,
         library: Effect::library(baseline),
+        // on stderr: a bar on a terminal, plain lines otherwise
+        progress: Progress::stderr("egress tower-loop", 0),
         ..TowerOptions::default()
     };
     let rs = rows(&o)?;
     let r = run_tower_loop(&rs, &o)?;
+    o.progress.finish();
     let out = crate::io::write::RunDir::begin(&a.out)?;
     write_json(&out.path().join("tower_loop.json"), &r)?;
     let md = markdown(&r);

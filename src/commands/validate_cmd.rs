@@ -3,7 +3,8 @@
 
 use std::path::PathBuf;
 
-use crate::studies::validation::{markdown, run as validate};
+use crate::progress::Progress;
+use crate::studies::validation::{markdown, run_with_progress as validate};
 use crate::Result;
 
 /// Arguments of `egress validate-multibody`.
@@ -17,13 +18,12 @@ pub struct ValidateArgs {
 
 /// Run the command.
 pub fn run(a: &ValidateArgs) -> Result<()> {
-    let bar = indicatif::ProgressBar::new_spinner();
-    bar.set_message("running the multibody validation cases (about a minute)");
-    bar.enable_steady_tick(std::time::Duration::from_millis(200));
+    // on stderr: a bar on a terminal, plain lines otherwise
+    let progress = Progress::stderr("egress validate-multibody", 0);
     let out = crate::io::write::RunDir::begin(&a.out)?;
-    let rep = validate(Some(out.path()))?;
+    let rep = validate(Some(out.path()), &progress)?;
     out.commit()?;
-    bar.finish_and_clear();
+    progress.finish();
     print!("{}", markdown(&rep));
     println!("\nwrote {}", a.out.display());
     Ok(())

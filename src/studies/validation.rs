@@ -14,6 +14,7 @@ use crate::io::write::{write_atomic, write_json};
 use crate::outputs::simulate::simulate;
 use crate::paper::data::table1;
 use crate::plot::{draw, Chart, Line};
+use crate::progress::Progress;
 use crate::signal::turns::{turns, Turn};
 use crate::spec::scenario::{PulseChoice, ScenarioSpec};
 use crate::studies::compare::FitWindow;
@@ -135,8 +136,18 @@ pub fn fitted(spec: &ScenarioSpec, label: &str) -> Result<(FittedRun, Vec<f64>, 
 
 /// Run everything; write into `out` when given.
 pub fn run(out: Option<&Path>) -> Result<Report> {
-    let conv = convergence(&ScenarioSpec::default_for("gebod-50m", "aces2"))?;
+    run_with_progress(out, &Progress::none())
+}
+
+/// [`run`], reporting each finished case to `progress` (whose total it sets: the convergence study,
+/// the fitted cases, the Hybrid III tower runs).
+pub fn run_with_progress(out: Option<&Path>, progress: &Progress) -> Result<Report> {
     let rows = table1()?;
+    progress.add_total(1);
+    progress.set_message("convergence (dt, dt/2, multibody dt/4)");
+    let conv = convergence(&ScenarioSpec::default_for("gebod-50m", "aces2"))?;
+    progress.inc(1);
+    progress.set_message("lumped fits of the multibody C.G., Hybrid III on Table 1 pulses");
     let towers: Vec<_> =
         rows.iter().filter(|r| ["5842", "5843", "5850"].contains(&r.test.as_str())).cloned().collect();
     let mut cases: Vec<(ScenarioSpec, String)> = Vec::new();
@@ -149,15 +160,24 @@ pub fn run(out: Option<&Path>) -> Result<Report> {
             cases.push((s, format!("tower, Table 1 test {} pulse", r.test)));
         }
     }
-    let fits: Vec<(FittedRun, Vec<f64>, Vec<f64>)> =
-        cases.par_iter().map(|(s, l)| fitted(s, l)).collect::<Result<_>>()?;
+    progress.add_total((cases.len() + rows.len()) as u64);
+    let fits: Vec<(FittedRun, Vec<f64>, Vec<f64>)> = cases
+        .par_iter()
+        .map(|(s, l)| {
+            let f = fitted(s, l);
+            progress.inc(1);
+            f
+        })
+        .collect::<Result<_>>()?;
     let h3: Vec<(TurnRow, Vec<f64>, Vec<f64>)> = rows
         .par_iter()
         .map(|r| {
             let mut s = ScenarioSpec::default_for("hybrid3-50m", "tower");
             s.pulse = PulseChoice::Tower(r.stats);
             s.duration_s = 0.4;
-            let sim = simulate_allowing_unsettled(&s, &r.test)?;
+            let sim = simulate_allowing_unsettled(&s, &r.test);
+            progress.inc(1);
+            let sim = sim?;
             let (f, sec) = turns(&sim.record.time_s, &sim.cg_disp_m);
             let tr = |t: Option<Turn>| t.map(|t| (t.t_s, t.d_m / INCH));
             Ok((

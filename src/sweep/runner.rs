@@ -1,7 +1,7 @@
 //! Run a sweep: every run's scenario built and checked first (a bad `--vary` value stops the
 //! sweep before any run), one settle per distinct pre-pulse configuration
 //! ([`crate::scenario::settle::settle_key`]: pulse-only keys share a settle), then the pulse runs, all on
-//! rayon's pool with a progress bar (stderr; hidden when stderr is not a terminal).
+//! rayon's pool with progress on stderr (a bar on a terminal, plain lines otherwise: [`Progress`]).
 //!
 //! The output folder: `rows/<id>.csv` holds each finished run's row (written whole, after its
 //! SHA-256 in `rows/<id>.sha256`), so an interrupted sweep started again skips the runs already
@@ -15,13 +15,13 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
 use crate::io::temp_name::{process_alive, user_path};
 use crate::io::write::write_atomic;
 use crate::outputs::simulate::simulate_settled;
 use crate::outputs::write::write_outputs;
+use crate::progress::Progress;
 use crate::scenario::build::build;
 use crate::scenario::provenance::{sha256_hex, Provenance};
 use crate::scenario::settle::{settle_key, settle_with, Relaxation, Settled};
@@ -201,7 +201,7 @@ fn refuse_other_shards_rows(sw: &Sweep, runs: &[Run]) -> Result<()> {
     }
 }
 
-/// Run `sw`.
+/// Run `sw`; with `progress`, on stderr ([`Progress::stderr`]).
 pub fn run_sweep(sw: &Sweep, progress: bool) -> Result<Outcome> {
     let runs = sw.shard.select(&sw.design.runs);
     let specs = runs.iter().map(|r| run_spec(&sw.base, &sw.src, r)).collect::<Result<Vec<_>>>()?;
@@ -254,12 +254,8 @@ pub fn run_sweep(sw: &Sweep, progress: bool) -> Result<Outcome> {
             })
         })
         .collect();
-    let bar =
-        if progress { ProgressBar::new((keys.len() + pending.len()) as u64) } else { ProgressBar::hidden() };
-    bar.set_style(
-        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} {msg} (ETA {eta})")
-            .map_err(|e| Error::Numerical(e.to_string()))?,
-    );
+    let work = keys.len() as u64 + pending.len() as u64;
+    let bar = if progress { Progress::stderr("egress sweep", work) } else { Progress::none() };
     bar.set_message(format!("{} settles", keys.len()));
     // one settle per key, from the first run that has it
     let settles: BTreeMap<String, std::result::Result<(Settled, f64), String>> = keys
@@ -317,7 +313,7 @@ pub fn run_sweep(sw: &Sweep, progress: bool) -> Result<Outcome> {
             r
         })
         .collect::<Result<Vec<()>>>()?;
-    bar.finish_and_clear();
+    bar.finish();
     // the summary: header and this shard's rows in id order
     let mut text = sw.header.clone();
     let mut n_failed = 0;

@@ -84,6 +84,7 @@ pub fn run_loop(mut tests: Vec<Prepared>, mass_kg: f64, o: &LoopOptions) -> Resu
         gates: o.gates,
         heldout: HeldoutBudget::BestFirst { max: o.max_heldout },
         order: RecordOrder::Bic,
+        progress: o.progress.clone(),
     };
     let sel = forward_select(&mut problem, baseline.clone(), &driver)?;
     let (tests, current, current_ho) = (problem.tests, sel.current, problem.current_ho);

@@ -2,6 +2,7 @@
 
 use crate::fit::problem::ModelKind;
 use crate::lumped::model::DampingMode;
+use crate::progress::Progress;
 use crate::residual::curve::campaign::SeatKernel;
 use crate::residual::effects::Effect;
 use crate::residual::gates::GateConfig;
@@ -33,6 +34,8 @@ pub struct LoopOptions {
     /// Noise kernels with the exact per-sample weights of the reduction's double trapezoid integration
     /// (false: midpoint quadrature of the continuous kernels on the half grid spacing).
     pub discrete_kernels: bool,
+    /// Where the loop's progress goes (stderr only; nothing the loop returns depends on it).
+    pub progress: Progress,
 }
 
 impl Default for LoopOptions {
@@ -49,6 +52,7 @@ impl Default for LoopOptions {
             assumed_sigma_mps2: None,
             seat_kernel: SeatKernel::Trajectory,
             discrete_kernels: false,
+            progress: Progress::none(),
         }
     }
 }

@@ -17,6 +17,7 @@
 
 use rayon::prelude::*;
 
+use crate::progress::Progress;
 use crate::residual::effects::Effect;
 use crate::residual::gates::{first_failed, Gate, GateConfig, Significance, AMBIGUITY_COSINE};
 use crate::Result;
@@ -94,7 +95,7 @@ pub enum RecordOrder {
 }
 
 /// Driver settings.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct DriverOptions {
     /// Most accepted effects (rounds).
     pub k_max: usize,
@@ -104,6 +105,8 @@ pub struct DriverOptions {
     pub heldout: HeldoutBudget,
     /// Record order.
     pub order: RecordOrder,
+    /// Where each refitted candidate is reported (stderr only; nothing the loop returns depends on it).
+    pub progress: Progress,
 }
 
 /// One candidate's evaluation in one round, as both loops' reports record it (`curve::Candidate`,
@@ -172,10 +175,19 @@ pub fn forward_select<P: SelectionProblem>(
             break;
         }
         let k = cands.len();
+        o.progress.add_total(k as u64);
+        o.progress.set_message(format!("round {round}: {k} candidates"));
         let refits: Vec<Refit<P::Fit, P::Detail>> = {
             let p: &P = problem;
             let cur = &current;
-            cands.par_iter().map(|&e| p.refit(cur, e, k)).collect()
+            cands
+                .par_iter()
+                .map(|&e| {
+                    let r = p.refit(cur, e, k);
+                    o.progress.inc(1);
+                    r
+                })
+                .collect()
         };
         let dbic = |i: usize| refits[i].significance.delta_bic;
         let mut order: Vec<usize> = (0..k).collect();

@@ -5,6 +5,7 @@ use serde::Serialize;
 use crate::fit::problem::ModelKind;
 use crate::lumped::model::LumpedModel;
 use crate::paper::data::{table1, table2};
+use crate::progress::Progress;
 use crate::residual::effects::Effect;
 use crate::residual::gates::GateConfig;
 use crate::units::INCH;
@@ -34,6 +35,9 @@ pub struct TowerOptions {
     /// Declared model: Table 2's bilinear (default) or linear set of the row's group.
     #[serde(skip_serializing_if = "is_bilinear")]
     pub baseline: ModelKind,
+    /// Where the loop's progress goes (stderr only; not part of the options a report records).
+    #[serde(skip)]
+    pub progress: Progress,
 }
 
 pub(super) fn is_bilinear(k: &ModelKind) -> bool {
@@ -52,6 +56,7 @@ impl Default for TowerOptions {
             k_max: 3,
             library: Effect::library(ModelKind::Bilinear),
             baseline: ModelKind::Bilinear,
+            progress: Progress::none(),
         }
     }
 }

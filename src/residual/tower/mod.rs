@@ -122,6 +122,7 @@ pub fn run_tower_loop(rows: &[TowerRow], o: &TowerOptions) -> Result<TowerReport
         gates: o.gates,
         heldout: HeldoutBudget::Every,
         order: RecordOrder::Library,
+        progress: o.progress.clone(),
     };
     let sel = forward_select(&mut problem, baseline.clone(), &driver)?;
     let mut base_ho = problem.base_ho;
