@@ -33,16 +33,22 @@ pub struct Line {
     pub color: usize,
     /// Draw as points instead of a line.
     pub points: bool,
+    /// Marker radius in pixels (points only).
+    pub radius: u32,
 }
 
 impl Line {
     /// A solid line.
     pub fn new(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>, color: usize) -> Line {
-        Line { label: label.into(), x, y, color, points: false }
+        Line { label: label.into(), x, y, color, points: false, radius: 0 }
     }
     /// Markers only.
     pub fn points(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>, color: usize) -> Line {
-        Line { label: label.into(), x, y, color, points: true }
+        Line { label: label.into(), x, y, color, points: true, radius: 4 }
+    }
+    /// One larger marker at (`x`, `y`): a start or an end point on a path.
+    pub fn marker(label: impl Into<String>, x: f64, y: f64, color: usize) -> Line {
+        Line { label: label.into(), x: vec![x], y: vec![y], color, points: true, radius: 7 }
     }
 }
 
@@ -59,18 +65,38 @@ pub struct Chart {
     pub lines: Vec<Line>,
 }
 
+/// The palette: colours told apart on white, the first eight those every plot has used; a chart with
+/// more lines than [`PALETTE`] has repeats (callers with more series draw small multiples).
+const PALETTE: [RGBColor; 16] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(255, 127, 14),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(80, 80, 80),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+    RGBColor(0, 0, 128),
+    RGBColor(128, 0, 0),
+    RGBColor(0, 128, 128),
+    RGBColor(255, 0, 255),
+    RGBColor(0, 0, 0),
+    RGBColor(170, 110, 40),
+];
+
+/// Distinct colours [`Line::color`] can name before they repeat.
+pub const DISTINCT_COLORS: usize = PALETTE.len();
+
+/// More lines than this and the legend is drawn beside the chart instead of over it.
+const LEGEND_INSIDE_MAX: usize = 5;
+
+/// Width of a legend beside the chart \[px\].
+const LEGEND_BESIDE_PX: u32 = 230;
+
 fn color(i: usize) -> RGBColor {
-    const P: [RGBColor; 8] = [
-        RGBColor(31, 119, 180),
-        RGBColor(214, 39, 40),
-        RGBColor(44, 160, 44),
-        RGBColor(255, 127, 14),
-        RGBColor(148, 103, 189),
-        RGBColor(140, 86, 75),
-        RGBColor(227, 119, 194),
-        RGBColor(80, 80, 80),
-    ];
-    P[i % P.len()]
+    PALETTE[i % PALETTE.len()]
 }
 
 fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -97,7 +123,15 @@ fn draw_on<DB: DrawingBackend>(
         let h = y1 - y0;
         (y0, y1) = (y0 - 0.05 * h, y1 + 0.35 * h);
     }
-    let mut ch = ChartBuilder::on(area)
+    let beside = c.lines.len() > LEGEND_INSIDE_MAX;
+    let (w, _) = area.dim_in_pixel();
+    let (area, legend) = if beside && w > 2 * LEGEND_BESIDE_PX {
+        let (a, l) = area.split_horizontally(w - LEGEND_BESIDE_PX);
+        (a, Some(l))
+    } else {
+        (area.clone(), None)
+    };
+    let mut ch = ChartBuilder::on(&area)
         .caption(&c.title, ("sans-serif", 20))
         .margin(10)
         .x_label_area_size(40)
@@ -130,10 +164,11 @@ fn draw_on<DB: DrawingBackend>(
                 .filter(|(a, b)| a.is_finite() && b.is_finite())
                 .collect();
         if l.points {
-            ch.draw_series(pts.iter().map(|&p| Circle::new(p, 4, col.filled())))
+            let r = l.radius;
+            ch.draw_series(pts.iter().map(|&p| Circle::new(p, r, col.filled())))
                 .map_err(|e| e.to_string())?
                 .label(&l.label)
-                .legend(move |(x, y)| Circle::new((x + 10, y), 4, col.filled()));
+                .legend(move |(x, y)| Circle::new((x + 10, y), r.min(5), col.filled()));
         } else {
             ch.draw_series(LineSeries::new(pts, col.stroke_width(2)))
                 .map_err(|e| e.to_string())?
@@ -141,22 +176,89 @@ fn draw_on<DB: DrawingBackend>(
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2)));
         }
     }
+    if let Some(legend) = legend {
+        return draw_legend_beside(&legend, &c.lines);
+    }
     ch.configure_series_labels()
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .label_font(("sans-serif", 13))
-        .position(if scatter { SeriesLabelPosition::UpperRight } else { SeriesLabelPosition::LowerRight })
+        .position(legend_corner(c, (x0, x1), (y0, y1), scatter))
         .draw()
         .map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+/// The corner of the chart the legend covers least: of the four corner boxes (a third of the width,
+/// 40 % of the height), the one holding the fewest samples, a marker ([`Line::marker`]) counting as a
+/// thousand so that no start or end point hides behind the legend; ties keep the usual corner (upper
+/// right for a scatter chart, lower right otherwise).
+fn legend_corner(
+    c: &Chart,
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+    scatter: bool,
+) -> SeriesLabelPosition {
+    use SeriesLabelPosition::{LowerLeft, LowerRight, UpperLeft, UpperRight};
+    let corners = if scatter {
+        [UpperRight, UpperLeft, LowerRight, LowerLeft]
+    } else {
+        [LowerRight, UpperRight, LowerLeft, UpperLeft]
+    };
+    let mut count = [0usize; 4];
+    for l in &c.lines {
+        let weight = if l.points && l.x.len() == 1 { 1000 } else { 1 };
+        for (&x, &y) in l.x.iter().zip(&l.y) {
+            let (u, v) = ((x - x0) / (x1 - x0), (y - y0) / (y1 - y0));
+            if !(u.is_finite() && v.is_finite()) {
+                continue;
+            }
+            let (right, left, up, low) = (u > 2.0 / 3.0, u < 1.0 / 3.0, v > 0.6, v < 0.4);
+            for (k, corner) in corners.iter().enumerate() {
+                let inside = match corner {
+                    UpperRight => right && up,
+                    UpperLeft => left && up,
+                    LowerRight => right && low,
+                    _ => left && low,
+                };
+                if inside {
+                    count[k] += weight;
+                }
+            }
+        }
+    }
+    let best = (0..4).min_by_key(|&k| (count[k], k)).unwrap_or(0);
+    corners.into_iter().nth(best).unwrap_or(LowerRight)
+}
+
+/// The legend of `lines` in its own area beside the chart, one entry a row from the top.
+fn draw_legend_beside<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    lines: &[Line],
+) -> std::result::Result<(), String> {
+    let font = ("sans-serif", 13).into_font().color(&BLACK);
+    for (i, l) in lines.iter().enumerate() {
+        let y = 45 + 18 * i as i32;
+        let col = color(l.color);
+        if l.points {
+            area.draw(&Circle::new((15, y), l.radius.min(5), col.filled())).map_err(|e| e.to_string())?;
+        } else {
+            area.draw(&PathElement::new(vec![(5, y), (25, y)], col.stroke_width(2)))
+                .map_err(|e| e.to_string())?;
+        }
+        area.draw(&Text::new(l.label.clone(), (32, y - 7), font.clone())).map_err(|e| e.to_string())?;
+    }
     Ok(())
 }
 
 fn draw_all<DB: DrawingBackend>(
     root: DrawingArea<DB, plotters::coord::Shift>,
     charts: &[Chart],
+    cols: usize,
 ) -> std::result::Result<(), String> {
     root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let panels = root.split_evenly((charts.len().max(1), 1));
+    let cols = cols.clamp(1, charts.len().max(1));
+    let panels = root.split_evenly((charts.len().max(1).div_ceil(cols), cols));
     for (a, c) in panels.iter().zip(charts) {
         draw_on(a, c)?;
     }
@@ -167,18 +269,33 @@ fn draw_all<DB: DrawingBackend>(
 /// The picture is drawn in memory and written with [`crate::io::write::write_atomic`], so a failed write
 /// leaves no partial plot.
 pub fn draw(path: &Path, charts: &[Chart], width: u32, panel_height: u32) -> Result<()> {
+    draw_grid(path, charts, 1, width, panel_height)
+}
+
+/// Draw `charts` in a grid of `cols` columns, row by row, each panel `panel_width x panel_height` px
+/// (as [`draw`] does for one column).
+pub fn draw_grid(
+    path: &Path,
+    charts: &[Chart],
+    cols: usize,
+    panel_width: u32,
+    panel_height: u32,
+) -> Result<()> {
     register_font();
     let err = |msg: String| Error::Plot { path: crate::io::temp_name::user_path(path), msg };
-    let size = (width, panel_height * charts.len().max(1) as u32);
+    let cols = cols.clamp(1, charts.len().max(1));
+    let rows = charts.len().max(1).div_ceil(cols);
+    let size = (panel_width * cols as u32, panel_height * rows as u32);
     let bytes = match path.extension().and_then(|e| e.to_str()) {
         Some("svg") => {
             let mut s = String::new();
-            draw_all(SVGBackend::with_string(&mut s, size).into_drawing_area(), charts).map_err(err)?;
+            draw_all(SVGBackend::with_string(&mut s, size).into_drawing_area(), charts, cols).map_err(err)?;
             s.into_bytes()
         }
         Some("png") => {
             let mut rgb = vec![0u8; size.0 as usize * size.1 as usize * 3];
-            draw_all(BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area(), charts).map_err(err)?;
+            draw_all(BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area(), charts, cols)
+                .map_err(err)?;
             encode_png(&rgb, size).map_err(|e| err(format!("PNG encoding: {e}")))?
         }
         _ => {
@@ -199,4 +316,18 @@ fn encode_png(rgb: &[u8], (w, h): (u32, u32)) -> std::result::Result<Vec<u8>, pn
     enc.set_depth(png::BitDepth::Eight);
     enc.write_header()?.write_image_data(rgb)?;
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_palette_has_no_repeats() {
+        for i in 0..PALETTE.len() {
+            for j in 0..i {
+                assert_ne!(PALETTE[i], PALETTE[j], "colours {j} and {i} are the same");
+            }
+        }
+    }
 }

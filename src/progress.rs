@@ -21,10 +21,10 @@ pub struct Progress(Option<Arc<Sink>>);
 
 enum Sink {
     Bar(ProgressBar),
-    Lines { label: String, state: Mutex<Lines>, to: Mutex<Box<dyn Write + Send>> },
+    Lines { label: String, state: Mutex<LineState>, to: Mutex<Box<dyn Write + Send>> },
 }
 
-struct Lines {
+struct LineState {
     done: u64,
     total: u64,
     msg: String,
@@ -71,7 +71,7 @@ impl Progress {
     /// Plain lines into `to` (what [`Progress::stderr`] does off a terminal; tests give a buffer).
     pub fn lines(label: &str, total: u64, to: Box<dyn Write + Send>) -> Progress {
         let now = Instant::now();
-        let state = Lines { done: 0, total, msg: String::new(), start: now, last: now, band: 0 };
+        let state = LineState { done: 0, total, msg: String::new(), start: now, last: now, band: 0 };
         Progress(Some(Arc::new(Sink::Lines {
             label: label.to_string(),
             state: Mutex::new(state),
@@ -151,7 +151,7 @@ impl Progress {
     }
 }
 
-impl Lines {
+impl LineState {
     fn band_now(&self) -> u64 {
         (self.done.min(self.total) * 100).checked_div(self.total).unwrap_or(100) / LINE_PERCENT
     }

@@ -8,7 +8,7 @@ use crate::atb::compare::{compare, Table};
 use crate::atb::import::import_deck;
 use crate::io::temp_name::user_path;
 use crate::io::write::{write_atomic, write_json, RunDir};
-use crate::plot::{draw, Chart, Line};
+use crate::plot::{draw_grid, Chart, Line};
 use crate::Result;
 
 /// Arguments of `egress atb`.
@@ -137,7 +137,8 @@ fn run_compare(a: &AtbCompareArgs) -> Result<()> {
         charts.extend(overlay(&c.channel, c.channel.clone(), "", 1.0, false));
     }
     if !charts.is_empty() {
-        draw(&out.path().join("compare.png"), &charts, 900, 220)?;
+        // a grid, three panels a row, rather than one column of dozens
+        draw_grid(&out.path().join("compare.png"), &charts, 3, 600, 260)?;
     }
     out.commit()?;
     print!("{md}");

@@ -226,13 +226,13 @@ pub fn run(a: &FitArgs) -> Result<()> {
             fitl.push(Line::new(
                 format!("{} data", s.name),
                 s.time_s.clone(),
-                s.cg_disp_m.iter().map(|x| x / INCH).collect(),
+                s.cg_disp_m.iter().map(|x| x * 1e3).collect(),
                 2 * i,
             ));
             fitl.push(Line::new(
                 format!("{} fit", s.name),
                 s.time_s.clone(),
-                c.iter().map(|x| x / INCH).collect(),
+                c.iter().map(|x| x * 1e3).collect(),
                 2 * i + 1,
             ));
             resl.push(Line::new(
@@ -248,7 +248,7 @@ pub fn run(a: &FitArgs) -> Result<()> {
                 Chart {
                     title: format!("{} fit: C.G. displacement", rep.model.name()),
                     x_label: "time [s]".into(),
-                    y_label: "C.G. displacement [in]".into(),
+                    y_label: "C.G. displacement [mm]".into(),
                     lines: fitl,
                 },
                 Chart {

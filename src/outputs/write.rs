@@ -28,6 +28,14 @@ pub fn write_outputs(dir: &std::path::Path, s: &Simulation) -> Result<()> {
     let t = r.time_s.clone();
     let x_in: Vec<f64> = r.cg_m.iter().map(|c| c.x / INCH).collect();
     let up_in: Vec<f64> = r.cg_m.iter().map(|c| -c.z / INCH).collect();
+    let mut path = vec![Line::new("C.G. path", x_in.clone(), up_in.clone(), 0)];
+    // the path's two ends, so that its direction can be read
+    if let (Some(&x0), Some(&y0), Some(&t0)) = (x_in.first(), up_in.first(), t.first()) {
+        path.push(Line::marker(format!("start, t = {t0:.3} s"), x0, y0, 2));
+    }
+    if let (Some(&x1), Some(&y1), Some(&t1)) = (x_in.last(), up_in.last(), t.last()) {
+        path.push(Line::marker(format!("end, t = {t1:.3} s"), x1, y1, 1));
+    }
     draw(
         &dir.join("cg.png"),
         &[
@@ -35,32 +43,42 @@ pub fn write_outputs(dir: &std::path::Path, s: &Simulation) -> Result<()> {
                 title: format!("{}: occupant C.G. path in the seat frame", s.summary.occupant),
                 x_label: "C.G. x forward [in]".into(),
                 y_label: "C.G. height above the seat reference point [in]".into(),
-                lines: vec![Line::new("C.G. path", x_in, up_in, 0)],
+                lines: path,
             },
             Chart {
-                title: "C.G. displacement along the rail and seat acceleration".into(),
+                title: "C.G. displacement along the rail (cg_disp, negative toward the pan)".into(),
                 x_label: "time [s]".into(),
-                y_label: "cg_disp [in] / seat accel [g/10]".into(),
-                lines: vec![
-                    Line::new("cg_disp [in]", t.clone(), s.cg_disp_m.iter().map(|d| d / INCH).collect(), 1),
-                    Line::new(
-                        "seat accel [g/10]",
-                        t.clone(),
-                        s.seat_accel_mps2.iter().map(|x| x / G / 10.0).collect(),
-                        7,
-                    ),
-                ],
+                y_label: "cg_disp [in]".into(),
+                lines: vec![Line::new(
+                    "cg_disp",
+                    t.clone(),
+                    s.cg_disp_m.iter().map(|d| d / INCH).collect(),
+                    1,
+                )],
+            },
+            Chart {
+                title: "Seat acceleration along the rail".into(),
+                x_label: "time [s]".into(),
+                y_label: "seat acceleration [g]".into(),
+                lines: vec![Line::new(
+                    "seat accel",
+                    t.clone(),
+                    s.seat_accel_mps2.iter().map(|x| x / G).collect(),
+                    7,
+                )],
             },
         ],
         1000,
-        420,
+        340,
     )?;
     let mut forces = Vec::new();
-    for (i, &k) in planes.iter().enumerate() {
+    for &k in &planes {
         let nrm = a.desc().seat.planes[k].plane.normal.into_inner();
         let f: Vec<f64> = r.plane_force_n[k].iter().map(|f| f.dot(&nrm)).collect();
         if peak(&f) > 50.0 {
-            forces.push(Line::new(r.plane_names[k].clone(), t.clone(), f, i));
+            // one palette colour per contact (`DISTINCT_COLORS` of them before any repeats)
+            let c = forces.len();
+            forces.push(Line::new(r.plane_names[k].clone(), t.clone(), f, c));
         }
     }
     let belts: Vec<Line> = r
@@ -86,32 +104,29 @@ pub fn write_outputs(dir: &std::path::Path, s: &Simulation) -> Result<()> {
                 lines: belts,
             },
             Chart {
-                title: "Lumbar (P) and upper neck (HP), child axes, CFC 600".into(),
+                title: "Lumbar (P) and upper neck (HP) axial force, child axes, CFC 600".into(),
                 x_label: "time [s]".into(),
-                y_label: "axial force, tension > 0 [N] / flexion [10 N m]".into(),
+                y_label: "axial force, tension > 0 [N]".into(),
                 lines: vec![
-                    Line::new("lumbar Fz [N]", t.clone(), s.lumbar_cfc.axial_n(), 0),
-                    Line::new(
-                        "lumbar flexion [10 N m]",
-                        t.clone(),
-                        s.lumbar_cfc.flexion_nm().iter().map(|m| m * 10.0).collect(),
-                        1,
-                    ),
-                    Line::new("neck Fz [N]", t.clone(), s.neck_cfc.axial_n(), 2),
-                    Line::new(
-                        "neck flexion [10 N m]",
-                        t.clone(),
-                        s.neck_cfc.flexion_nm().iter().map(|m| m * 10.0).collect(),
-                        3,
-                    ),
+                    Line::new("lumbar Fz", t.clone(), s.lumbar_cfc.axial_n(), 0),
+                    Line::new("neck Fz", t.clone(), s.neck_cfc.axial_n(), 2),
+                ],
+            },
+            Chart {
+                title: "Lumbar (P) and upper neck (HP) flexion moment, child axes, CFC 600".into(),
+                x_label: "time [s]".into(),
+                y_label: "flexion moment [N m]".into(),
+                lines: vec![
+                    Line::new("lumbar flexion", t.clone(), s.lumbar_cfc.flexion_nm(), 1),
+                    Line::new("neck flexion", t.clone(), s.neck_cfc.flexion_nm(), 3),
                 ],
             },
             Chart {
                 title: "Head accelerometer (specific force a - g), CFC 1000".into(),
                 x_label: "time [s]".into(),
-                y_label: "[g]".into(),
+                y_label: "head acceleration [g]".into(),
                 lines: vec![Line::new(
-                    "head resultant [g]",
+                    "head resultant",
                     t.clone(),
                     s.head_accel_cfc_mps2.iter().map(|x| x.norm() / G).collect(),
                     0,

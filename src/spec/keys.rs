@@ -155,7 +155,7 @@ pub static KEYS: &[Key] = &[
     Key {
         name: "dt_s",
         kind: Kind::Number("s"),
-        doc: "time step (<= 1e-3 s)",
+        doc: "time step (< 2.407e-4 s: the head accelerometer's SAE J211 CFC 1000 filter needs a sample rate above 4155 Hz)",
         example: "5e-5",
         apply: |s, v, _| {
             s.dt_s = v.num()?;
@@ -447,7 +447,7 @@ pub static KEYS: &[Key] = &[
     Key {
         name: "pitch.<SEGMENT>_deg",
         kind: Kind::Number("deg"),
-        doc: "extra initial pitch of a segment and everything distal to it about the seat's y axis (within +-90)",
+        doc: "extra initial pitch of a segment and everything distal to it about the seat's y axis (within +-90); the 1 g settle relaxes it back toward the joint springs' neutral unless `joint_neutral=posture` (which the settle holds) or `--no-settle`",
         example: "10",
         apply: |s, v, seg| {
             s.pitch_deg.insert(seg.to_string(), v.num()?);

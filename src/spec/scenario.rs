@@ -177,6 +177,14 @@ pub struct ScenarioSpec {
     pub align_pin_axes: bool,
 }
 
+/// The largest time step a run accepts (exclusive), 2.407e-4 s: every run records the head
+/// accelerometer (`outputs::channels`, CFC 1000), and the SAE J211 filter's two-pole stage is designed
+/// at 2.0775 x CFC, which must lie below the Nyquist frequency (`signal::cfc::check_sample_rate`).
+/// The contact stiffnesses alone would allow 1e-3 s.
+pub fn max_dt_s() -> f64 {
+    1.0 / (2.0 * crate::signal::cfc::Cfc::Cfc1000.design_hz())
+}
+
 fn default_dt() -> f64 {
     1e-4
 }
@@ -316,14 +324,16 @@ impl ScenarioSpec {
             .map_err(|m| Error::invalid(src, "duration_s", m))?;
         check(self.settle_max_s, self.dt_s, MAX_SETTLE_STEPS, "settle steps")
             .map_err(|m| Error::invalid(src, "settle_max_s", m))?;
-        if self.dt_s > 1e-3 {
+        if !(self.dt_s < max_dt_s()) {
             return Err(Error::invalid(
                 src,
                 "dt_s",
                 format!(
-                    "{} s is too coarse for the contact stiffnesses (use <= 1e-3 s; runs that record head \
-                     acceleration also need dt_s < 2.4e-4 s for the CFC 1000 filter)",
-                    self.dt_s
+                    "{} s is too coarse: every run records the head accelerometer, whose SAE J211 CFC 1000 \
+                     filter needs a sample rate above 2 x 2.0775 x 1000 Hz = {:.0} Hz (use dt_s < {:.3e} s)",
+                    self.dt_s,
+                    1.0 / max_dt_s(),
+                    max_dt_s()
                 ),
             ));
         }

@@ -1,13 +1,16 @@
 //! The picture of a sweep (`DIR/summary.png`, drawn by `sweep` and by `merge` from the same
-//! `summary.csv`): per run, the peak C.G. compression, the lumbar and neck loads, the head
-//! acceleration, and the fitted lumped stiffnesses beside the seed paper's Table 2 human rows, so the
-//! lumped-vs-multibody comparison of issue 12 is one plot over the whole study.
+//! `summary.csv`): each swept factor against the responses users compare (peak C.G. compression,
+//! lumbar compression, neck tension, head acceleration), one row of panels per factor, the runs
+//! grouped by the levels of another factor; and, when some lumped fit is identifiable, the fitted
+//! stiffnesses beside the seed paper's Table 2 human rows and the fits' error against the first
+//! factor, so the lumped-vs-multibody comparison of issue 12 is one plot over the whole study.
+//! No panel is drawn empty.
 
 use std::path::Path;
 
 use crate::lumped::model::Spring;
 use crate::paper::data::table2;
-use crate::plot::{draw, Chart, Line};
+use crate::plot::{draw_grid, Chart, Line, DISTINCT_COLORS};
 use crate::units::LBF_PER_IN;
 use crate::{Error, Result};
 
@@ -34,6 +37,76 @@ fn column(
         .collect()
 }
 
+/// The responses plotted against each factor: column, panel title, axis label, scale to the axis unit.
+const RESPONSES: [(&str, &str, &str, f64); 4] = [
+    ("peak_cg_compression[mm]", "peak C.G. compression", "peak C.G. compression [mm]", 1.0),
+    ("lumbar_compression[N]", "lumbar compression", "peak lumbar compression [kN]", 1e-3),
+    ("neck_tension[N]", "neck tension", "peak neck tension [kN]", 1e-3),
+    ("head_accel[g]", "head acceleration", "peak head acceleration [g]", 1.0),
+];
+
+/// Factor rows drawn at most (a plan with more factors draws its first ones).
+const MAX_FACTORS: usize = 4;
+
+/// A swept factor's values per run as abscissae: numbers as they are, or (when some value is not a
+/// number, e.g. `wind=true,false`) the level's position in order of first appearance, named in the
+/// axis label.
+struct Axis {
+    name: String,
+    x: Vec<f64>,
+    label: String,
+    levels: Vec<String>,
+}
+
+fn factor(rows: &[csv::StringRecord], k: usize, name: &str) -> Axis {
+    let cells: Vec<&str> = rows.iter().map(|r| r.get(k).unwrap_or("")).collect();
+    let mut levels: Vec<String> = Vec::new();
+    for c in &cells {
+        if !levels.iter().any(|l| l == c) {
+            levels.push(c.to_string());
+        }
+    }
+    let numeric: Option<Vec<f64>> =
+        cells.iter().map(|c| c.parse::<f64>().ok().filter(|v| v.is_finite())).collect();
+    match numeric {
+        Some(x) => Axis { name: name.into(), x, label: name.into(), levels },
+        None => {
+            let x =
+                cells.iter().map(|c| levels.iter().position(|l| l == c).map_or(f64::NAN, |p| p as f64 + 1.0));
+            let names: Vec<String> =
+                levels.iter().enumerate().map(|(i, l)| format!("{} = {l}", i + 1)).collect();
+            Axis {
+                name: name.into(),
+                x: x.collect(),
+                label: format!("{name} ({})", names.join(", ")),
+                levels,
+            }
+        }
+    }
+}
+
+/// `y` against factor `f`, one series per level of `by` (when given), else one series.
+fn series(f: &Axis, by: Option<(&Axis, &[csv::StringRecord], usize)>, y: &[f64]) -> Vec<Line> {
+    match by {
+        Some((g, rows, k)) => g
+            .levels
+            .iter()
+            .enumerate()
+            .map(|(c, level)| {
+                let keep: Vec<bool> = rows.iter().map(|r| r.get(k) == Some(level.as_str())).collect();
+                let pick =
+                    |v: &[f64]| v.iter().zip(&keep).map(|(v, &k)| if k { *v } else { f64::NAN }).collect();
+                Line::points(format!("{} = {level}", g.name), pick(&f.x), pick(y), c)
+            })
+            .collect(),
+        None => vec![Line::points("runs", f.x.clone(), y.to_vec(), 0)],
+    }
+}
+
+fn has_points(c: &Chart) -> bool {
+    c.lines.iter().any(|l| l.points && l.x.iter().zip(&l.y).any(|(x, y)| x.is_finite() && y.is_finite()))
+}
+
 /// Draw the sweep picture of `summary` (the text of a `summary.csv`: `#` provenance lines, a header,
 /// one row per run) into `path`.
 pub fn draw_summary(summary: &str, path: &Path) -> Result<()> {
@@ -43,84 +116,93 @@ pub fn draw_summary(summary: &str, path: &Path) -> Result<()> {
     let mut r = csv::ReaderBuilder::new().from_reader(body.as_bytes());
     let header = r.headers().map_err(bad)?.clone();
     let rows = r.records().collect::<std::result::Result<Vec<_>, _>>().map_err(bad)?;
-    let x: Vec<f64> = (1..=rows.len()).map(|i| i as f64).collect();
     let col = |n: &str| column(&rows, &header, n, None);
     let fitted = |n: &str, model: &str| column(&rows, &header, n, Some(&format!("{model}_identifiable")));
     let scale = |v: Vec<f64>, k: f64| v.into_iter().map(|y| y * k).collect::<Vec<_>>();
-    let flat = |y: f64| vec![y; x.len()];
+    // the factors are the columns between `id` and `status`; a sweep of none plots against the run
+    let status = header.iter().position(|h| h == "status").unwrap_or(1);
+    let mut factors: Vec<(usize, Axis)> =
+        (1..status).map(|k| (k, factor(&rows, k, header.get(k).unwrap_or("?")))).collect();
+    if factors.is_empty() {
+        let x: Vec<f64> = (1..=rows.len()).map(|i| i as f64).collect();
+        factors.push((0, Axis { name: "run".into(), x, label: "run".into(), levels: Vec::new() }));
+    }
+    let failed = rows.iter().filter(|r| r.get(status) != Some("ok")).count();
+    let mut charts = Vec::new();
+    for (fi, (_, f)) in factors.iter().enumerate().take(MAX_FACTORS) {
+        // the runs grouped by the next factor's levels (a few of them: a factorial design's)
+        let by = factors
+            .iter()
+            .enumerate()
+            .find(|(gi, (k, g))| {
+                *gi != fi && *k > 0 && (2..=DISTINCT_COLORS.min(8)).contains(&g.levels.len())
+            })
+            .map(|(_, (k, g))| (g, rows.as_slice(), *k));
+        for (name, title, unit, k) in RESPONSES {
+            let title = if charts.is_empty() {
+                format!("{title} vs {} ({} runs, {failed} failed)", f.name, rows.len())
+            } else {
+                format!("{title} vs {}", f.name)
+            };
+            charts.push(Chart {
+                title,
+                x_label: f.label.clone(),
+                y_label: unit.into(),
+                lines: series(f, by, &scale(col(name), k)),
+            });
+        }
+    }
+    // the lumped fits against the first factor, when any is identifiable
+    let f = &factors[0].1;
     let mut stiffness = vec![
         Line::points(
             "fitted linear k",
-            x.clone(),
+            f.x.clone(),
             scale(fitted("linear_k[N/m]", "linear"), 1.0 / LBF_PER_IN),
             0,
         ),
         Line::points(
             "fitted bilinear k1",
-            x.clone(),
+            f.x.clone(),
             scale(fitted("bilinear_k1[N/m]", "bilinear"), 1.0 / LBF_PER_IN),
             1,
         ),
     ];
-    // Table 2's human rows (the paper's fits to its subjects) as reference levels
-    for (i, c) in table2()?.into_iter().filter(|c| c.human).enumerate() {
-        let k = match c.bilinear.spring {
-            Spring::Bilinear { k1, .. } => k1,
-            Spring::Linear { k } => k,
-        };
-        stiffness.push(Line::new(
-            format!("Table 2 {} bilinear k1", c.id),
-            x.clone(),
-            flat(k / LBF_PER_IN),
-            2 + i,
-        ));
-    }
-    // a panel of fits none of which is identifiable says so (else it is just empty)
-    let none = stiffness[..2].iter().all(|l| l.y.iter().all(|y| !y.is_finite()));
-    let fits_title = if none {
-        "lumped fits: none identifiable in this sweep; Table 2's human rows"
-    } else {
-        "identifiable lumped fits over the fit window (pulse start to thrust end + 20 ms) and Table 2"
+    let fits = Chart {
+        title: "identifiable lumped fits (pulse start to thrust end + 20 ms)".into(),
+        x_label: f.label.clone(),
+        y_label: "RMS error over the window [mm]".into(),
+        lines: vec![
+            Line::points("linear", f.x.clone(), fitted("linear_rms[mm]", "linear"), 0),
+            Line::points("bilinear", f.x.clone(), fitted("bilinear_rms[mm]", "bilinear"), 1),
+        ],
     };
-    let no_fit_note = if none { ": no identifiable fit" } else { "" };
-    let charts = vec![
-        Chart {
-            title: format!("sweep: {} runs (failed runs left out)", rows.len()),
-            x_label: "run".into(),
-            y_label: "peak C.G. compression [mm]".into(),
-            lines: vec![Line::points("multibody", x.clone(), scale(col("peak_cg_compression[mm]"), 1.0), 0)],
-        },
-        Chart {
-            title: "spinal and neck loads".into(),
-            x_label: "run".into(),
-            y_label: "force [kN]".into(),
-            lines: vec![
-                Line::points("lumbar compression", x.clone(), scale(col("lumbar_compression[N]"), 1e-3), 0),
-                Line::points("neck tension", x.clone(), scale(col("neck_tension[N]"), 1e-3), 1),
-                Line::points("peak belt tension", x.clone(), scale(col("peak_belt_tension[N]"), 1e-3), 2),
-            ],
-        },
-        Chart {
-            title: "head acceleration".into(),
-            x_label: "run".into(),
-            y_label: "peak head acceleration [g]".into(),
-            lines: vec![Line::points("head", x.clone(), col("head_accel[g]"), 0)],
-        },
-        Chart {
-            title: fits_title.into(),
-            x_label: "run".into(),
+    if has_points(&fits) {
+        // Table 2's human rows (the paper's fits to its subjects) as reference levels
+        let (x0, x1) =
+            f.x.iter()
+                .filter(|v| v.is_finite())
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+        for (i, c) in table2()?.into_iter().filter(|c| c.human).enumerate() {
+            let k = match c.bilinear.spring {
+                Spring::Bilinear { k1, .. } => k1,
+                Spring::Linear { k } => k,
+            };
+            stiffness.push(Line::new(
+                format!("Table 2 {} bilinear k1", c.id),
+                vec![x0, x1],
+                vec![k / LBF_PER_IN; 2],
+                2 + i,
+            ));
+        }
+        charts.push(Chart {
+            title: "fitted stiffness and Table 2's human rows".into(),
+            x_label: f.label.clone(),
             y_label: "stiffness [lb/in]".into(),
             lines: stiffness,
-        },
-        Chart {
-            title: format!("lumped fit error{no_fit_note}"),
-            x_label: "run".into(),
-            y_label: "RMS error over the window [mm]".into(),
-            lines: vec![
-                Line::points("linear", x.clone(), fitted("linear_rms[mm]", "linear"), 0),
-                Line::points("bilinear", x, fitted("bilinear_rms[mm]", "bilinear"), 1),
-            ],
-        },
-    ];
-    draw(path, &charts, 900, 240)
+        });
+        charts.push(fits);
+    }
+    charts.retain(has_points);
+    draw_grid(path, &charts, RESPONSES.len(), 450, 320)
 }
