@@ -106,7 +106,14 @@ fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
     if !lo.is_finite() {
         return (0.0, 1.0);
     }
-    let pad = ((hi - lo) * 0.05).max(1e-12 * hi.abs().max(1.0));
+    let size = lo.abs().max(hi.abs());
+    if hi - lo <= 1e-9 * size || size == 0.0 {
+        // a constant series: a band around it (a tenth of its value, or one unit around zero), not a
+        // range of round-off whose tick labels read as noise
+        let pad = if size > 0.0 { 0.1 * size } else { 1.0 };
+        return (lo - pad, hi + pad);
+    }
+    let pad = (hi - lo) * 0.05;
     (lo - pad, hi + pad)
 }
 

@@ -159,6 +159,7 @@ fn every_readme_command_runs_from_a_fresh_root() {
         }
     }
     eprintln!("{} README commands in {:.1} s", cmds.len(), t_all.elapsed().as_secs_f64());
+    failures.extend(slurm_script(&root));
     let _ = std::fs::remove_dir_all(&root);
     assert!(
         failures.is_empty(),
@@ -167,6 +168,59 @@ fn every_readme_command_runs_from_a_fresh_root() {
         cmds.len(),
         failures.join("\n")
     );
+}
+
+/// `examples/sweep.slurm`, which the README says to submit with `sbatch` after `cargo build
+/// --release`: every task of its `#SBATCH --array=A-B` run one after another as Slurm would run it
+/// (`bash`, `SLURM_ARRAY_TASK_ID` set), with the built binary where `cargo build --release` puts it;
+/// then the merge its comment gives, which must equal the README's unsharded `out/sweep` byte for byte.
+fn slurm_script(root: &Path) -> Vec<String> {
+    let Ok(script) = std::fs::read_to_string(root.join("examples/sweep.slurm")) else {
+        return vec!["examples/sweep.slurm, which the README names, is not among the tracked files".into()];
+    };
+    let array = script.lines().find_map(|l| l.strip_prefix("#SBATCH --array=")).expect("#SBATCH --array");
+    let range = array.split_whitespace().next().unwrap();
+    let (a, b) = range.split_once('-').unwrap();
+    let (a, b): (u32, u32) = (a.parse().unwrap(), b.parse().unwrap());
+    let bin = root.join("target/release/egress");
+    std::fs::create_dir_all(bin.parent().unwrap()).unwrap();
+    std::os::unix::fs::symlink(env!("CARGO_BIN_EXE_egress"), &bin).unwrap();
+    let mut failures = Vec::new();
+    for task in a..=b {
+        let t0 = Instant::now();
+        let out = Command::new("bash")
+            .arg("examples/sweep.slurm")
+            .current_dir(root)
+            .env("SLURM_ARRAY_TASK_ID", task.to_string())
+            .stdin(std::process::Stdio::null())
+            .output()
+            .unwrap();
+        let code = out.status.code().unwrap_or(-1);
+        eprintln!("examples/sweep.slurm task {task}/{b}: exit {code} {:6.1} s", t0.elapsed().as_secs_f64());
+        if code != 0 {
+            failures.push(format!(
+                "examples/sweep.slurm task {task}: exit {code}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            ));
+        }
+    }
+    let merge = script
+        .lines()
+        .find_map(|l| l.split_once("then join the shards:").map(|(_, c)| c.trim().to_string()))
+        .expect("the merge command in the script's comment");
+    let out = Command::new("bash").arg("-c").arg(&merge).current_dir(root).output().unwrap();
+    let merged = std::fs::read(root.join("study/merged/summary.csv")).unwrap_or_default();
+    let unsharded = std::fs::read(root.join("out/sweep/summary.csv")).unwrap_or_default();
+    eprintln!("{merge}: exit {:?}; equals out/sweep/summary.csv: {}", out.status.code(), merged == unsharded);
+    if !out.status.success() || merged.is_empty() || merged != unsharded {
+        failures.push(format!(
+            "`{merge}`: exit {:?}, merged summary.csv {} the README's unsharded out/sweep/summary.csv: {}",
+            out.status.code(),
+            if merged == unsharded { "equals" } else { "differs from" },
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    failures
 }
 
 #[test]

@@ -39,7 +39,7 @@ fn column(
 
 /// The responses plotted against each factor: column, panel title, axis label, scale to the axis unit.
 const RESPONSES: [(&str, &str, &str, f64); 4] = [
-    ("peak_cg_compression[mm]", "peak C.G. compression", "peak C.G. compression [mm]", 1.0),
+    ("peak_cg_compression[mm]", "C.G. compression", "peak C.G. compression [mm]", 1.0),
     ("lumbar_compression[N]", "lumbar compression", "peak lumbar compression [kN]", 1e-3),
     ("neck_tension[N]", "neck tension", "peak neck tension [kN]", 1e-3),
     ("head_accel[g]", "head acceleration", "peak head acceleration [g]", 1.0),
@@ -139,14 +139,15 @@ pub fn draw_summary(summary: &str, path: &Path) -> Result<()> {
             })
             .map(|(_, (k, g))| (g, rows.as_slice(), *k));
         for (name, title, unit, k) in RESPONSES {
-            let title = if charts.is_empty() {
-                format!("{title} vs {} ({} runs, {failed} failed)", f.name, rows.len())
+            // the first panel's abscissa also counts the runs
+            let x_label = if charts.is_empty() {
+                format!("{} ({} runs, {failed} failed and left out)", f.label, rows.len())
             } else {
-                format!("{title} vs {}", f.name)
+                f.label.clone()
             };
             charts.push(Chart {
-                title,
-                x_label: f.label.clone(),
+                title: format!("{title} vs {}", f.name),
+                x_label,
                 y_label: unit.into(),
                 lines: series(f, by, &scale(col(name), k)),
             });
