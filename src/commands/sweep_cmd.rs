@@ -13,7 +13,7 @@ use crate::{Error, Result};
 /// Arguments of `egress sweep`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "Examples:\n  egress sweep --vary belt_slack_in=0,0.5,1,1.5 --vary cushion_scale=0.6,0.8,1,1.2,1.4 --vary pulse_scale=0.8,0.9,1,1.1,1.2 --out out/sweep\n  egress sweep --plan plan.ron --shard 2/4 --out out/sweep-2   (then: egress merge out/sweep-1 out/sweep-2 out/sweep-3 out/sweep-4 --out out/sweep)\n\nPlan file (RON): (factors: [(key: \"belt_slack_in\", values: [\"0\", \"1\"])], hypercube: Some((seed: 7, samples: 20, ranges: [(key: \"cushion_scale\", min: 0.5, max: 1.5)])))\nEvery --set key of `egress simulate` can vary."
+    after_help = "Examples:\n  egress sweep --vary belt_slack_in=0,0.5,1,1.5 --vary cushion_scale=0.6,0.8,1,1.2,1.4 --vary pulse_scale=0.8,0.9,1,1.1,1.2 --out out/sweep\n  egress sweep --plan examples/plan.ron --shard 2/4 --out out/sweep-2   (then: egress merge out/sweep-1 out/sweep-2 out/sweep-3 out/sweep-4 --out out/sweep)\n\nPlan file (RON): (factors: [(key: \"belt_slack_in\", values: [\"0\", \"1\"])], hypercube: Some((seed: 7, samples: 20, ranges: [(key: \"cushion_scale\", min: 0.5, max: 1.5)])))\nEvery --set key of `egress simulate` can vary."
 )]
 pub struct SweepArgs {
     /// Scenario file (RON); flags below override it.

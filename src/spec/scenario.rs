@@ -329,7 +329,7 @@ impl ScenarioSpec {
                 src,
                 "dt_s",
                 format!(
-                    "{} s is too coarse: every run records the head accelerometer, whose SAE J211 CFC 1000 \
+                    "{} s is too coarse: every run records the head acceleration, whose SAE J211 CFC 1000 \
                      filter needs a sample rate above 2 x 2.0775 x 1000 Hz = {:.0} Hz (use dt_s < {:.3e} s)",
                     self.dt_s,
                     1.0 / max_dt_s(),
