@@ -330,6 +330,33 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_legend_keeps_off_a_marker_and_the_data() {
+        // a path through the upper left and a start marker in the lower right (the usual corner)
+        let x: Vec<f64> = (0..50).map(|i| i as f64 / 100.0).collect();
+        let y: Vec<f64> = x.iter().map(|v| 1.0 - v).collect();
+        let c = Chart {
+            lines: vec![Line::new("path", x, y, 0), Line::marker("start", 0.95, 0.05, 2)],
+            ..Chart::default()
+        };
+        let at = legend_corner(&c, (0.0, 1.0), (0.0, 1.0), false);
+        assert!(matches!(at, SeriesLabelPosition::UpperRight), "{at:?}");
+        // nothing anywhere: the usual corner
+        let empty = Chart::default();
+        assert!(matches!(
+            legend_corner(&empty, (0.0, 1.0), (0.0, 1.0), false),
+            SeriesLabelPosition::LowerRight
+        ));
+    }
+
+    #[test]
+    fn a_constant_series_gets_a_band_not_round_off() {
+        assert_eq!(range([0.0, 0.0].into_iter()), (-1.0, 1.0));
+        assert_eq!(range([5.0, 5.0].into_iter()), (4.5, 5.5));
+        let (lo, hi) = range([0.0, 10.0].into_iter());
+        assert!((lo + 0.5).abs() < 1e-12 && (hi - 10.5).abs() < 1e-12);
+    }
+
+    #[test]
     fn the_palette_has_no_repeats() {
         for i in 0..PALETTE.len() {
             for j in 0..i {

@@ -110,6 +110,11 @@ fn has_points(c: &Chart) -> bool {
 /// Draw the sweep picture of `summary` (the text of a `summary.csv`: `#` provenance lines, a header,
 /// one row per run) into `path`.
 pub fn draw_summary(summary: &str, path: &Path) -> Result<()> {
+    draw_grid(path, &summary_charts(summary, path)?, RESPONSES.len(), 450, 320)
+}
+
+/// The panels of [`draw_summary`], row by row (`path` names the picture in errors).
+fn summary_charts(summary: &str, path: &Path) -> Result<Vec<Chart>> {
     let body: String = summary.lines().filter(|l| !l.starts_with('#')).map(|l| format!("{l}\n")).collect();
     let bad =
         |e: csv::Error| Error::invalid(crate::io::temp_name::user_path(path), "summary.csv", e.to_string());
@@ -205,5 +210,68 @@ pub fn draw_summary(summary: &str, path: &Path) -> Result<()> {
         charts.push(fits);
     }
     charts.retain(has_points);
-    draw_grid(path, &charts, RESPONSES.len(), 450, 320)
+    Ok(charts)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const HEAD: &str = "id,pulse_scale,wind,status,peak_cg_compression[mm],lumbar_compression[N],neck_tension[N],head_accel[g],linear_k[N/m],linear_rms[mm],linear_identifiable,bilinear_k1[N/m],bilinear_rms[mm],bilinear_identifiable";
+
+    fn charts(rows: &[&str]) -> Vec<Chart> {
+        let text = format!("# a provenance line\n{HEAD}\n{}\n", rows.join("\n"));
+        summary_charts(&text, Path::new("summary.png")).unwrap()
+    }
+
+    #[test]
+    fn one_row_of_responses_per_factor_grouped_by_the_other() {
+        let c = charts(&[
+            "r0001,0.9,true,ok,1.5,3000,,170,,,false,,,false",
+            "r0002,0.9,false,ok,1.6,3100,,171,,,false,,,false",
+            "r0003,1.1,true,ok,1.9,3300,,175,,,false,,,false",
+            "r0004,1.1,false,failed,,,,,,,false,,,false",
+        ]);
+        // neck tension is empty in every run: its panels are left out, as are the fits (none identifiable)
+        let titles: Vec<&str> = c.iter().map(|c| c.title.as_str()).collect();
+        assert_eq!(
+            titles,
+            [
+                "C.G. compression vs pulse_scale",
+                "lumbar compression vs pulse_scale",
+                "head acceleration vs pulse_scale",
+                "C.G. compression vs wind",
+                "lumbar compression vs wind",
+                "head acceleration vs wind",
+            ]
+        );
+        // the first panel counts the runs; a factor of words is plotted at its levels' positions
+        assert_eq!(c[0].x_label, "pulse_scale (4 runs, 1 failed and left out)");
+        assert_eq!(c[3].x_label, "wind (1 = true, 2 = false)");
+        // (grouped by pulse_scale there: 0.9 holds runs 1 and 2, 1.1 runs 3 and 4)
+        assert_eq!(c[3].lines[0].x[..2], [1.0, 2.0]);
+        assert_eq!(c[3].lines[1].x[2], 1.0);
+        assert!(c[3].lines[1].x[0].is_nan());
+        // grouped by the other factor's levels: one series each, the failed run's response missing
+        assert_eq!(
+            c[0].lines.iter().map(|l| l.label.as_str()).collect::<Vec<_>>(),
+            ["wind = true", "wind = false"]
+        );
+        assert!(c[0].lines[1].y[3].is_nan() && c[0].lines[1].y[1] == 1.6);
+        assert_eq!(c[1].lines[0].y[0], 3.0, "lumbar compression in kN");
+    }
+
+    #[test]
+    fn fit_panels_only_when_a_fit_is_identifiable() {
+        let c = charts(&[
+            "r0001,0.9,true,ok,1.5,3000,800,170,175000,0.5,true,180000,0.3,true",
+            "r0002,1.1,true,ok,1.9,3300,900,175,176000,0.6,false,181000,0.4,true",
+        ]);
+        assert_eq!(c.len(), 4 + 4 + 2, "{:?}", c.iter().map(|c| &c.title).collect::<Vec<_>>());
+        let k = &c[8];
+        assert!(k.title.starts_with("fitted stiffness"));
+        // the linear fit of r0002 is not identifiable: left out
+        assert!(k.lines[0].y[1].is_nan() && (k.lines[0].y[0] - 175000.0 / LBF_PER_IN).abs() < 1e-9);
+        assert!(k.lines.iter().any(|l| l.label.starts_with("Table 2")));
+    }
 }
