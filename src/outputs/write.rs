@@ -11,6 +11,11 @@ use crate::plot::{draw, Chart, Line};
 use crate::units::{G, INCH};
 use crate::Result;
 
+/// A panel over the run's time.
+fn over_time(title: impl Into<String>, y_label: &str, lines: Vec<Line>) -> Chart {
+    Chart { title: title.into(), x_label: "time [s]".into(), y_label: y_label.into(), lines }
+}
+
 /// Write the run's files into `dir`: `history.csv` (every channel raw and SAE J211-filtered),
 /// `channels.json` (each column's unit, class, meaning, frame and sign), `cg.csv` (CSV contract),
 /// `summary.json` (with its provenance when the command set it), plots.
@@ -45,28 +50,21 @@ pub fn write_outputs(dir: &std::path::Path, s: &Simulation) -> Result<()> {
                 y_label: "C.G. height above the seat reference point [in]".into(),
                 lines: path,
             },
-            Chart {
-                title: "C.G. displacement along the rail (cg_disp, negative toward the pan)".into(),
-                x_label: "time [s]".into(),
-                y_label: "cg_disp [in]".into(),
-                lines: vec![Line::new(
-                    "cg_disp",
-                    t.clone(),
-                    s.cg_disp_m.iter().map(|d| d / INCH).collect(),
-                    1,
-                )],
-            },
-            Chart {
-                title: "Seat acceleration along the rail".into(),
-                x_label: "time [s]".into(),
-                y_label: "seat acceleration [g]".into(),
-                lines: vec![Line::new(
+            over_time(
+                "C.G. displacement along the rail (cg_disp, negative toward the pan)",
+                "cg_disp [in]",
+                vec![Line::new("cg_disp", t.clone(), s.cg_disp_m.iter().map(|d| d / INCH).collect(), 1)],
+            ),
+            over_time(
+                "Seat acceleration along the rail",
+                "seat acceleration [g]",
+                vec![Line::new(
                     "seat accel",
                     t.clone(),
                     s.seat_accel_mps2.iter().map(|x| x / G).collect(),
                     7,
                 )],
-            },
+            ),
         ],
         1000,
         340,
@@ -91,47 +89,34 @@ pub fn write_outputs(dir: &std::path::Path, s: &Simulation) -> Result<()> {
     draw(
         &dir.join("loads.png"),
         &[
-            Chart {
-                title: "Contact normal forces on the occupant".into(),
-                x_label: "time [s]".into(),
-                y_label: "force [N]".into(),
-                lines: forces,
-            },
-            Chart {
-                title: "Belt tensions (largest span)".into(),
-                x_label: "time [s]".into(),
-                y_label: "tension [N]".into(),
-                lines: belts,
-            },
-            Chart {
-                title: "Lumbar (P) and upper neck (HP) axial force, child axes, CFC 600".into(),
-                x_label: "time [s]".into(),
-                y_label: "axial force, tension > 0 [N]".into(),
-                lines: vec![
+            over_time("Contact normal forces on the occupant", "force [N]", forces),
+            over_time("Belt tensions (largest span)", "tension [N]", belts),
+            over_time(
+                "Lumbar (P) and upper neck (HP) axial force, child axes, CFC 600",
+                "axial force, tension > 0 [N]",
+                vec![
                     Line::new("lumbar Fz", t.clone(), s.lumbar_cfc.axial_n(), 0),
                     Line::new("neck Fz", t.clone(), s.neck_cfc.axial_n(), 2),
                 ],
-            },
-            Chart {
-                title: "Lumbar (P) and upper neck (HP) flexion moment, child axes, CFC 600".into(),
-                x_label: "time [s]".into(),
-                y_label: "flexion moment [N m]".into(),
-                lines: vec![
+            ),
+            over_time(
+                "Lumbar (P) and upper neck (HP) flexion moment, child axes, CFC 600",
+                "flexion moment [N m]",
+                vec![
                     Line::new("lumbar flexion", t.clone(), s.lumbar_cfc.flexion_nm(), 1),
                     Line::new("neck flexion", t.clone(), s.neck_cfc.flexion_nm(), 3),
                 ],
-            },
-            Chart {
-                title: "Head accelerometer (specific force a - g), CFC 1000".into(),
-                x_label: "time [s]".into(),
-                y_label: "head acceleration [g]".into(),
-                lines: vec![Line::new(
+            ),
+            over_time(
+                "Head accelerometer (specific force a - g), CFC 1000",
+                "head acceleration [g]",
+                vec![Line::new(
                     "head resultant",
                     t.clone(),
                     s.head_accel_cfc_mps2.iter().map(|x| x.norm() / G).collect(),
                     0,
                 )],
-            },
+            ),
         ],
         1000,
         320,
