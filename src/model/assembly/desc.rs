@@ -172,7 +172,7 @@ pub struct EllipsoidContactDesc {
 }
 
 /// Something fixed in the seat or in a body: one enum for belt points and wind blockers, named
-/// ([`BeltPointDesc`], [`WindBlockerDesc`]) or resolved to indices ([`ResolvedBeltPoint`]).
+/// ([`BeltPointDesc`], [`WindBlockerDesc`]) or resolved to indices ([`ResolvedBeltPoint`](super::ResolvedBeltPoint)).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Attachment<S, B, X> {
     /// Fixed in the seat: `S` says where.
