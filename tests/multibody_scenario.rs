@@ -89,3 +89,29 @@ fn scenario_bad_input_is_a_clear_error() {
     let e = egress::io::ron::parse_ron::<ScenarioSpec>("s.ron", text).unwrap_err().to_string();
     assert!(e.starts_with("s.ron:4:"), "{e}");
 }
+
+/// Issue 20 acceptance 2, the warning: an occupant that starts pressed into a seat plane (the Hybrid
+/// III's estimated posture, unsettled, drives its upper torso into the ACES II back panel) is warned
+/// about, naming the plane; the settled default is not. The oracle is statics: at rest in 1 g the
+/// planes and belts share the weight, so no plane carries twice of it.
+#[test]
+fn an_occupant_starting_far_from_rest_is_warned_naming_the_plane() {
+    let far = |n: &String| n.contains("far from rest");
+    let mut spec = ScenarioSpec::default_for("hybrid3-50m", "aces2");
+    spec.settle_s = 0.0;
+    spec.duration_s = 0.002;
+    let sim = simulate(&spec, "test").unwrap();
+    let warned: Vec<&String> = sim.summary.notes.iter().filter(|n| far(n)).collect();
+    assert!(warned.iter().any(|n| n.contains("`2 BACK PANEL.")), "{warned:?}");
+    let start = &sim.summary.start;
+    let back = start.planes.iter().find(|p| p.name.starts_with("2 BACK PANEL.")).unwrap();
+    assert!(back.n > 2.0 * start.weight_n, "{back:?} vs weight {} N", start.weight_n);
+
+    let mut spec = default_spec();
+    spec.duration_s = 0.002;
+    let sim = simulate(&spec, "test").unwrap();
+    assert!(!sim.summary.notes.iter().any(far), "{:?}", sim.summary.notes);
+    let start = &sim.summary.start;
+    assert!(start.planes.iter().all(|p| p.n < 2.0 * start.weight_n), "{:?}", start.planes);
+    assert!(start.planes.iter().map(|p| p.n).sum::<f64>() > 0.5 * start.weight_n, "{:?}", start.planes);
+}

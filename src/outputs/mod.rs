@@ -9,4 +9,5 @@ pub mod loads;
 pub mod seat_plot;
 pub mod simulate;
 pub mod simulation;
+pub mod start_state;
 pub mod write;

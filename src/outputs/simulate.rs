@@ -13,6 +13,7 @@ use crate::outputs::channels::{check_sample_rate_for_channels, filtered_cells};
 use crate::outputs::injury::Injury;
 use crate::outputs::loads::{accelerometer, joint_load};
 use crate::outputs::simulation::{BeltPeaks, Simulation, Summary};
+use crate::outputs::start_state::StartState;
 use crate::scenario::build::{build, Scenario};
 use crate::scenario::settle::{settle_with, Relaxation, Settled};
 use crate::spec::scenario::ScenarioSpec;
@@ -92,8 +93,10 @@ pub fn simulate_settled(
         sc.pulse_time_s.iter().map(|&t| a.desc().motion.state(t).acceleration).collect();
     let md = multi_axis_dri(src, &sc.pulse_time_s, &seat_xyz)?;
     let injury = Injury::new(&r.time_s, &head_cfc, &neck_cfc, &lumbar_cfc, d, md)?;
+    let start = StartState::of(&r, &lumbar, &neck, m_occ * crate::units::G);
     let mut notes = sc.notes.clone();
     notes.extend(settle_note);
+    notes.extend(start.warnings());
     let summary = Summary {
         occupant: sc.config.occupant.name.clone(),
         seat: sc.config.seat.name.clone(),
@@ -115,6 +118,7 @@ pub fn simulate_settled(
             })
             .collect(),
         settle: st.clone(),
+        start,
         steps: r.len().saturating_sub(1),
         settle_wall_s: settle_wall,
         pulse_wall_s: pulse_wall,

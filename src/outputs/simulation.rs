@@ -71,6 +71,9 @@ pub struct Summary {
     pub peak_belt_tension: Vec<BeltPeaks>,
     /// The settle: whether the occupant reached rest, by what criterion, the values and the time.
     pub settle: SettleReport,
+    /// The occupant's loads at the pulse start, after the settle (see
+    /// [`crate::outputs::start_state`]).
+    pub start: crate::outputs::start_state::StartState,
     /// Pulse-run steps.
     pub steps: usize,
     /// Wall time of the settle \[s\].
