@@ -165,25 +165,23 @@ impl LumpedModel {
                 Spring::linear(positive(src, &f, k, kw)?)
             }
             ModelKind::Bilinear => {
-                let (k1_lb_per_in, k1_n_per_m, k2_lb_per_in, k2_n_per_m, dbot_in, dbot_m) =
-                    (&s.k1_lb_per_in, &s.k1_n_per_m, &s.k2_lb_per_in, &s.k2_n_per_m, &s.dbot_in, &s.dbot_m);
                 let (k1, f1, w1) = one_of(
                     src,
                     "spring.k1_lb_per_in",
-                    *k1_lb_per_in,
+                    s.k1_lb_per_in,
                     "spring.k1_N_per_m",
-                    *k1_n_per_m,
+                    s.k1_n_per_m,
                     LBF_PER_IN,
                 )?;
                 let (k2, f2, w2) = one_of(
                     src,
                     "spring.k2_lb_per_in",
-                    *k2_lb_per_in,
+                    s.k2_lb_per_in,
                     "spring.k2_N_per_m",
-                    *k2_n_per_m,
+                    s.k2_n_per_m,
                     LBF_PER_IN,
                 )?;
-                let (d, f3, w3) = one_of(src, "spring.dbot_in", *dbot_in, "spring.dbot_m", *dbot_m, INCH)?;
+                let (d, f3, w3) = one_of(src, "spring.dbot_in", s.dbot_in, "spring.dbot_m", s.dbot_m, INCH)?;
                 Spring::bilinear(
                     positive(src, &f1, k1, w1)?,
                     positive(src, &f2, k2, w2)?,

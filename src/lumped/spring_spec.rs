@@ -84,8 +84,17 @@ impl SpringSpec {
 
     /// The file fields given, of any kind, with their values, in the order they are written.
     pub fn given(&self) -> Vec<(&'static str, f64)> {
-        let mut s = self.clone();
-        LINEAR.iter().chain(BILINEAR).filter_map(|&f| s.slot(f).and_then(|v| v.map(|v| (f, v)))).collect()
+        let values = [
+            self.k_lb_per_in,
+            self.k_n_per_m,
+            self.k1_lb_per_in,
+            self.k1_n_per_m,
+            self.k2_lb_per_in,
+            self.k2_n_per_m,
+            self.dbot_in,
+            self.dbot_m,
+        ];
+        LINEAR.iter().chain(BILINEAR).zip(values).filter_map(|(&f, v)| v.map(|v| (f, v))).collect()
     }
 }
 
