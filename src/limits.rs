@@ -67,6 +67,16 @@ pub const MAX_BELT_SLACK_M: f64 = 1.0;
 /// seat is about 0.5 m wide and deep; an anchor moved further is off the seat, not a design variant.
 pub const MAX_ANCHOR_MOVE_M: f64 = 1.0;
 
+/// Largest clearance a posture places a segment from a seat plane \[m\] (`--posture`,
+/// `posture.*_gap_*`): 0.3 m, more than the head-to-head-pad distance of any seated adult leaning
+/// forward; a larger gap is not a seating position but an occupant out of the seat.
+pub const MAX_POSTURE_GAP_M: f64 = 0.3;
+
+/// Deepest a seated posture may leave a segment in a plane it is in contact with \[m\]: 25 mm, an
+/// inch, where the ACES II "STIFF SURFACES" law (E.2, 860 lb at 1 in) already pushes with 3.8 kN,
+/// five times a 50th male's weight; deeper is a segment through the seat, not seated on it.
+pub const MAX_SEATED_PENETRATION_M: f64 = 0.025;
+
 /// `value` \[`unit`\] refused when its magnitude exceeds `max` (or it is not finite): the message says
 /// the value as given, the bound, and the constant of this file that sets it.
 pub fn magnitude(value: f64, max: f64, unit: &str, bound: &str) -> std::result::Result<(), String> {

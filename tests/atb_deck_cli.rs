@@ -37,6 +37,8 @@ fn simulate_atb_runs_the_deck_as_the_hand_files_with_no_settle() {
         "atb-95m",
         "--seat",
         "aces2",
+        "--posture",
+        "deck",
         "--no-settle",
         "--set",
         "belt_lift_off=true",

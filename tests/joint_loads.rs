@@ -92,6 +92,7 @@ fn two_bodies(
         ground: GroundFrame::default(),
         wind_pressures: vec![],
         wind: vec![],
+        hold_joints: false,
     };
     Assembly::new(desc).unwrap()
 }

@@ -137,6 +137,7 @@ fn desc(
         ground: GroundFrame::default(),
         wind_pressures: vec![],
         wind: vec![],
+        hold_joints: false,
     }
 }
 
@@ -707,6 +708,7 @@ fn occupant16() -> Assembly {
         ground: GroundFrame::default(),
         wind_pressures: vec![],
         wind: vec![],
+        hold_joints: false,
     })
     .unwrap()
 }

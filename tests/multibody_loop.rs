@@ -43,6 +43,9 @@ fn multibody_cg_curves_through_the_loop() {
             "--duration",
             "0.3",
             "--allow-unsettled",
+            // the curves this test was written on: the occupant file's own posture, free settle
+            "--posture",
+            "deck",
             "--set",
             "contact_point=deepest",
             "--set",

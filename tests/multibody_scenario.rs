@@ -24,7 +24,16 @@ fn settled_occupant_is_at_rest_and_carried_by_seat_floor_and_belts() {
         let st = rep.stats.unwrap();
         assert!(st.cg_speed_m_s < 1e-3, "{occ}: C.G. speed {} m/s", st.cg_speed_m_s);
         assert!(st.support_error < 0.01, "{occ}: support {} N vs weight {} N", st.support_n, st.weight_n);
-        assert!(st.floor_share > 0.0 && st.floor_share < 0.2, "{occ}: floor share {}", st.floor_share);
+        // the feet on the floor carry part of the legs' weight, and less than all of it: the thighs
+        // rest on the cushion (the legs from the hips down: thighs, shanks and feet)
+        let occupant = egress::model::load::builtin_occupant(occ).unwrap();
+        let legs: f64 = ["RUL", "RLL", "RF", "LUL", "LLL", "LF"]
+            .iter()
+            .map(|n| occupant.segments[occupant.segment_index(n).unwrap()].mass_kg)
+            .sum::<f64>()
+            / occupant.total_mass_kg();
+        eprintln!("{occ}: floor share {:.3}, legs' share of the mass {legs:.3}", st.floor_share);
+        assert!(st.floor_share > 0.0 && st.floor_share < legs, "{occ}: floor share {}", st.floor_share);
     }
 }
 
@@ -97,7 +106,9 @@ fn scenario_bad_input_is_a_clear_error() {
 #[test]
 fn an_occupant_starting_far_from_rest_is_warned_naming_the_plane() {
     let far = |n: &String| n.contains("far from rest");
+    // the occupant file's own posture (an estimate, placed by hand): it starts in the back panel
     let mut spec = ScenarioSpec::default_for("hybrid3-50m", "aces2");
+    spec.posture = Some("deck".into());
     spec.settle_s = 0.0;
     spec.duration_s = 0.002;
     let sim = simulate(&spec, "test").unwrap();
@@ -106,6 +117,10 @@ fn an_occupant_starting_far_from_rest_is_warned_naming_the_plane() {
     let start = &sim.summary.start;
     let back = start.planes.iter().find(|p| p.name.starts_with("2 BACK PANEL.")).unwrap();
     assert!(back.n > 2.0 * start.weight_n, "{back:?} vs weight {} N", start.weight_n);
+    // seated by the `ejection` procedure it touches the planes instead: not far from rest, unsettled
+    spec.posture = None;
+    let sim = simulate(&spec, "test").unwrap();
+    assert!(!sim.summary.notes.iter().any(far), "{:?}", sim.summary.notes);
 
     let mut spec = default_spec();
     spec.duration_s = 0.002;

@@ -187,7 +187,16 @@ fn an_overflowing_force_law_writes_nothing_and_exits_1() {
     let cushion = "(1.0, 60.0), (2.0, 200.0)";
     assert!(seat.contains(cushion), "seats/tower.ron's cushion table changed: update this test");
     std::fs::write(d.join("huge.ron"), seat.replace(cushion, "(1.0, 1e300), (2.0, 1e301)")).unwrap();
+    // the held settle meets the overflow first: the run stops there, naming the body and the time
     let (rc, err) = egress(&d, &["simulate", "--seat", "huge.ron", "--set", "duration_s=0.02", "--out", "r"]);
+    assert_eq!(rc, 1, "{err}");
+    assert!(err.contains("inf") && err.contains("diverged at t = -"), "{err}");
+    assert!(!d.join("r").exists() && temporaries(&d).is_empty(), "{:?}", temporaries(&d));
+    // without the settle the pulse run's output channels carry it
+    let (rc, err) = egress(
+        &d,
+        &["simulate", "--seat", "huge.ron", "--no-settle", "--set", "duration_s=0.02", "--out", "r"],
+    );
     assert_eq!(rc, 1, "{err}");
     assert!(err.contains("inf") && err.contains("nothing written"), "{err}");
     assert!(!d.join("r").exists() && temporaries(&d).is_empty(), "{:?}", temporaries(&d));

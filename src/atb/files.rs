@@ -32,12 +32,17 @@ fn to_ron<T: Serialize>(header: &str, value: &T) -> Result<String> {
 
 impl Imported {
     /// The scenario of the deck's own run: this occupant in this seat on the seat's card C motion,
-    /// from the deck's initial posture (no settle), to the deck's end time, with ATB's harness
-    /// lift-off (HBPLAY), pin joints aligned to their parents' axes where cards G leave them apart.
+    /// from the deck's initial posture (posture `deck`, no settle), to the deck's end time, with
+    /// ATB's harness lift-off (HBPLAY), pin joints aligned to their parents' axes where cards G leave
+    /// them apart. With a GEBOD body in place of the deck's occupant the cards G were not written
+    /// for it: the body is seated by the default posture (`ejection`) and settled.
     pub fn scenario(&self, occupant: &Path, seat: &Path) -> ScenarioSpec {
         let mut s = ScenarioSpec::default_for(&occupant.display().to_string(), &seat.display().to_string());
         s.duration_s = self.run.end_time_s();
-        s.settle_s = 0.0;
+        if !self.body_replaced {
+            s.posture = Some("deck".into());
+            s.settle_s = 0.0;
+        }
         s.align_pin_axes = true;
         s.belt_lift_off = true;
         s

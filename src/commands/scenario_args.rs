@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use crate::atb::import::import_deck;
 use crate::io::ron::parse_ron;
 use crate::io::temp_name::user_path;
-use crate::model::load::{BUILTIN_OCCUPANTS, BUILTIN_SEATS};
+use crate::model::load::{BUILTIN_OCCUPANTS, BUILTIN_POSTURES, BUILTIN_SEATS};
 use crate::paper::pulse::TowerStats;
 use crate::scenario::provenance::Provenance;
 use crate::spec::choice::JointMethod;
@@ -121,6 +121,10 @@ pub struct ScenarioArgs {
     /// Joint method.
     #[arg(long, value_parser = ["impulse", "multibody"])]
     pub method: Option<String>,
+    /// How the occupant is seated: `ejection` (default: against the back, cushion, head pad and
+    /// floor, held while it settles), `deck` (the occupant file's own posture), or a posture file.
+    #[arg(long, value_name = "ejection|deck|FILE")]
+    pub posture: Option<String>,
     /// The settle flags and `--set`.
     #[command(flatten)]
     pub overrides: OverrideArgs,
@@ -135,6 +139,7 @@ impl ScenarioArgs {
             ("--dt", "dt_s", self.dt.is_some()),
             ("--duration", "duration_s", self.duration.is_some()),
             ("--method", "method", self.method.is_some()),
+            ("--posture", "posture", self.posture.is_some()),
         ];
         let mut g: Vec<(&str, &str)> =
             flags.iter().filter(|f| f.2).map(|&(how, key, _)| (how, key)).collect();
@@ -178,6 +183,9 @@ impl ScenarioArgs {
         if let Some(m) = &self.method {
             spec.method = if m == "multibody" { JointMethod::Multibody } else { JointMethod::Impulse };
         }
+        if let Some(p) = &self.posture {
+            spec.posture = Some(p.clone());
+        }
         self.overrides.apply_checked(spec)
     }
 }
@@ -200,6 +208,9 @@ fn relative_to_scenario(spec: &mut ScenarioSpec, scenario: &Path) {
     }
     if let PulseChoice::Csv(path) = &mut spec.pulse {
         resolve(path);
+    }
+    if let Some(p) = spec.posture.as_mut().filter(|p| !BUILTIN_POSTURES.contains(&p.as_str())) {
+        resolve(p);
     }
 }
 

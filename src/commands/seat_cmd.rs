@@ -82,7 +82,13 @@ fn check(a: &CheckArgs) -> Result<()> {
     if let Some(p) = &a.out {
         check_output_file("--out", p, &[])?;
     }
-    let sc = build(&ScenarioSpec::default_for(a.occupant.name(), &a.seat), &a.seat)?;
+    let sc = build(
+        &ScenarioSpec {
+            posture: Some("deck".into()),
+            ..ScenarioSpec::default_for(a.occupant.name(), &a.seat)
+        },
+        &a.seat,
+    )?;
     let rep = seat_report(&sc.config.seat, &a.seat);
     let md = rep.markdown();
     if let Some(p) = &a.out {

@@ -217,6 +217,10 @@ fn inv_inertia(a: &Assembly, s: &State, b: usize) -> nalgebra::Matrix3<f64> {
 /// between two damped joints is unstable at dt = 1e-4 s with the ATB 95th male's coefficients.
 pub fn joint_resistance(a: &Assembly, s: &mut State, dt: f64) {
     let d = a.desc();
+    if d.hold_joints {
+        // locked joints: the joint constraint carries every torque
+        return;
+    }
     for (j, jd) in d.joints.iter().enumerate() {
         let Some(r) = &jd.resistance else { continue };
         let jr = &a.joints()[j];

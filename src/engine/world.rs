@@ -122,6 +122,7 @@ impl World {
             let (jd, jr) = (&desc.joints[j], &assembly.joints()[j]);
             // rapier's free revolute axis is the joint frames' x axis: turn x onto the pin axis.
             let (mask, to_axis) = match jd.pin_axis {
+                _ if desc.hold_joints => (JointAxesMask::LOCKED_FIXED_AXES, UnitQuaternion::identity()),
                 None => (JointAxesMask::LOCKED_SPHERICAL_AXES, UnitQuaternion::identity()),
                 Some(axis) => (
                     JointAxesMask::LOCKED_REVOLUTE_AXES,

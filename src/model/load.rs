@@ -10,6 +10,30 @@ use crate::{Error, Result};
 pub const BUILTIN_OCCUPANTS: &[&str] = &["gebod-50m", "atb-95m", "hybrid3-50m"];
 /// Names of the built-in seats (files `seats/<name>.ron`).
 pub const BUILTIN_SEATS: &[&str] = &["aces2", "tower"];
+/// Names of the built-in postures (files `postures/<name>.ron`); the first is the default.
+pub const BUILTIN_POSTURES: &[&str] = &["ejection", "deck"];
+
+/// The text of built-in posture `name` (`postures/<name>.ron`, compiled in), if there is one.
+pub fn builtin_posture_text(name: &str) -> Option<&'static str> {
+    Some(match name {
+        "ejection" => include_str!("../../postures/ejection.ron"),
+        "deck" => include_str!("../../postures/deck.ron"),
+        _ => return None,
+    })
+}
+
+/// A posture by built-in name or file path, parsed (its names are checked against the occupant
+/// when the procedure runs), with the name errors should use.
+pub fn load_positioning(name: &str) -> Result<(crate::spec::positioning::PositioningSpec, String)> {
+    if let Some(text) = builtin_posture_text(name) {
+        let src = format!("postures/{name}.ron (built-in)");
+        return Ok((parse(&src, text)?, src));
+    }
+    if Path::new(name).exists() {
+        return Ok((parse(name, &read(Path::new(name))?)?, name.to_string()));
+    }
+    Err(unknown("posture", name, BUILTIN_POSTURES))
+}
 
 /// The text of built-in occupant `name` (`occupants/<name>.ron`, compiled in), if there is one.
 pub fn builtin_occupant_text(name: &str) -> Option<&'static str> {

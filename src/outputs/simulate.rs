@@ -93,7 +93,13 @@ pub fn simulate_settled(
         sc.pulse_time_s.iter().map(|&t| a.desc().motion.state(t).acceleration).collect();
     let md = multi_axis_dri(src, &sc.pulse_time_s, &seat_xyz)?;
     let injury = Injury::new(&r.time_s, &head_cfc, &neck_cfc, &lumbar_cfc, d, md)?;
-    let start = StartState::of(&r, &lumbar, &neck, m_occ * crate::units::G);
+    let head_pads: Vec<usize> = crate::model::role::plane_roles(&sc.config.seat)
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| r.role == crate::spec::choice::PlaneRole::HeadPad)
+        .map(|(k, _)| k)
+        .collect();
+    let start = StartState::of(&r, a.desc(), &head_pads, &lumbar, &neck, m_occ * crate::units::G);
     let mut notes = sc.notes.clone();
     notes.extend(settle_note);
     notes.extend(start.warnings());

@@ -9,7 +9,14 @@
 use serde::Serialize;
 
 use crate::engine::record::Record;
+use crate::forces::ellipsoid::{ellipsoid_ellipsoid, PosedEllipsoid};
+use crate::model::assembly::desc::AssemblyDesc;
 use crate::outputs::loadcell::LoadCell;
+
+/// A segment-segment interpenetration at t = 0 deeper than this is named in a warning \[m\]: 5 mm,
+/// a fifth of the contact law's first inch, where the ACES II deck's segment functions (E.2 "SEGMENT
+/// CONTACT") already push with tens of newtons; a pair that starts deeper springs apart at t = 0.
+pub const OVERLAP_WARN_M: f64 = 5e-3;
 
 /// A load at t = 0 above this many times the occupant's weight is called far from rest \[-\]. At rest
 /// in 1 g no plane and no spinal joint carries more than the whole weight (the seat pan takes most
@@ -38,11 +45,81 @@ pub struct StartState {
     pub belts: Vec<NamedLoad>,
     /// Lumbar (P) and upper-neck (HP) axial force at t = 0, child axes (tension > 0).
     pub spine: Vec<NamedLoad>,
+    /// Each segment-segment contact that starts interpenetrated: the pair (`A/B`) and its depth \[m\].
+    pub overlaps: Vec<Overlap>,
+    /// Clearance between the head-pad planes and the segments in contact with them at t = 0 \[m\]
+    /// (the smallest; negative: pressed in); `None` when the seat has no head pad or no such segment
+    /// faces the pad's parallelogram (a head below the pad's lower edge).
+    pub head_pad_gap_m: Option<f64>,
+}
+
+/// The smallest clearance at t = 0 of the plane contacts of `desc` on the seat planes `planes`
+/// (indices into `desc.seat.planes`) \[m\]: the distance from each ellipsoid to the plane along its
+/// normal, negative when it is pressed in, for the ellipsoids whose nearest point faces the plane's
+/// parallelogram; `None` when there is none.
+pub fn clearance_m(desc: &AssemblyDesc, planes: &[usize]) -> Option<f64> {
+    desc.plane_contacts
+        .iter()
+        .filter_map(|c| {
+            let k = desc.seat.planes.iter().position(|p| p.name == c.plane).filter(|k| planes.contains(k))?;
+            let b = desc.bodies.iter().find(|b| b.name == c.body)?;
+            let e = b.ellipsoids.get(c.ellipsoid)?;
+            let p = &desc.seat.planes[k].plane;
+            let n = p.normal.into_inner();
+            let r = b.orientation * e.rotation;
+            let nl = r.inverse() * n;
+            let support = e.semi_axes.component_mul(&nl).norm();
+            let centre = b.position + b.orientation * e.centre;
+            // the ellipsoid's point nearest the plane must face the plane's parallelogram
+            let nearest = centre - r * e.semi_axes.component_mul(&e.semi_axes).component_mul(&nl) / support;
+            p.contains_projection(&nearest).then(|| n.dot(&(centre - p.point)) - support)
+        })
+        .reduce(f64::min)
+}
+
+/// A segment-segment contact's interpenetration at t = 0.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Overlap {
+    /// The two bodies, `A/B`.
+    pub pair: String,
+    /// Depth of interpenetration along the contact normal \[m\], > 0.
+    pub depth_m: f64,
+}
+
+/// The segment-segment contacts of `desc` that interpenetrate in its initial posture.
+pub fn overlaps(desc: &AssemblyDesc) -> Vec<Overlap> {
+    let posed = |body: &str, k: usize| {
+        desc.bodies.iter().find(|b| b.name == body).and_then(|b| {
+            b.ellipsoids.get(k).map(|e| PosedEllipsoid {
+                centre: b.position + b.orientation * e.centre,
+                rotation: b.orientation * e.rotation,
+                semi_axes: e.semi_axes,
+            })
+        })
+    };
+    desc.ellipsoid_contacts
+        .iter()
+        .filter_map(|c| {
+            let (a, b) = (posed(&c.body_a, c.ellipsoid_a)?, posed(&c.body_b, c.ellipsoid_b)?);
+            let pen = ellipsoid_ellipsoid(&a, &b)?;
+            (pen.depth > 0.0)
+                .then(|| Overlap { pair: format!("{}/{}", c.body_a, c.body_b), depth_m: pen.depth })
+        })
+        .collect()
 }
 
 impl StartState {
-    /// The loads of the record's first sample; `weight_n` \[N\] the occupant's weight.
-    pub fn of(r: &Record, lumbar: &LoadCell, neck: &LoadCell, weight_n: f64) -> StartState {
+    /// The loads of the record's first sample, and the interpenetrations and head-pad clearance of
+    /// `desc` (the assembly the run started from; `head_pads`: its head-pad planes, indices into
+    /// `desc.seat.planes`); `weight_n` \[N\] the occupant's weight.
+    pub fn of(
+        r: &Record,
+        desc: &AssemblyDesc,
+        head_pads: &[usize],
+        lumbar: &LoadCell,
+        neck: &LoadCell,
+        weight_n: f64,
+    ) -> StartState {
         let first = |name: &str, v: Option<f64>| NamedLoad { name: name.to_string(), n: v.unwrap_or(0.0) };
         StartState {
             weight_n,
@@ -62,6 +139,8 @@ impl StartState {
                 first("lumbar (P)", lumbar.force_n.first().map(|f| f.z)),
                 first("upper neck (HP)", neck.force_n.first().map(|f| f.z)),
             ],
+            overlaps: overlaps(desc),
+            head_pad_gap_m: clearance_m(desc, head_pads),
         }
     }
 
@@ -82,7 +161,15 @@ impl StartState {
             })
         };
         let planes = self.planes.iter().filter_map(|l| over("the seat plane", l));
-        planes.chain(self.spine.iter().filter_map(|l| over("the joint", l))).collect()
+        let deep = self.overlaps.iter().filter(|o| o.depth_m > OVERLAP_WARN_M).map(|o| {
+            format!(
+                "WARNING: at t = 0 the segment contact `{}` is {:.1} mm interpenetrated (more than {:.0} mm): the two spring apart as the run starts, a start-up transient (give it a posture whose segments do not overlap)",
+                o.pair,
+                o.depth_m * 1e3,
+                OVERLAP_WARN_M * 1e3
+            )
+        });
+        planes.chain(self.spine.iter().filter_map(|l| over("the joint", l))).chain(deep).collect()
     }
 }
 
@@ -97,6 +184,8 @@ mod tests {
             planes: vec![load("pan", 600.0), load("back", plane_n)],
             belts: vec![load("lap", 200.0)],
             spine: vec![load("lumbar (P)", lumbar_n), load("upper neck (HP)", -40.0)],
+            overlaps: vec![Overlap { pair: "RUL/LUL".into(), depth_m: 0.004 }],
+            head_pad_gap_m: None,
         }
     }
 
@@ -114,5 +203,14 @@ mod tests {
             "{w:?}"
         );
         assert!(w[1].contains("joint `lumbar (P)`") && w[1].contains("4300 N"), "{w:?}");
+    }
+
+    #[test]
+    fn a_deep_segment_overlap_is_named() {
+        let mut s = state(600.0, -400.0);
+        assert!(s.warnings().is_empty(), "4 mm is within the bound");
+        s.overlaps[0].depth_m = 0.012;
+        let w = s.warnings();
+        assert!(w.len() == 1 && w[0].contains("`RUL/LUL`") && w[0].contains("12.0 mm"), "{w:?}");
     }
 }

@@ -16,7 +16,7 @@ use crate::model::assembly::Assembly;
 use crate::model::seat_motion::SeatMotion;
 use crate::scenario::build::Scenario;
 use crate::scenario::provenance::sha256_hex;
-use crate::spec::choice::PlaneOwner;
+use crate::spec::choice::{JointMethod, PlaneOwner};
 use crate::{Error, Result};
 
 /// How well the occupant settled.
@@ -183,6 +183,15 @@ impl Relaxation {
     }
 }
 
+/// The engine settings the settle of `sc` runs with: the scenario's, with the multibody joint method
+/// when the posture is held (the locked occupant is then one rigid multibody, exactly rigid; locked
+/// impulse joints hold it only to their solver tolerance, and the ringing that leaves keeps the
+/// head and feet above the rest speeds on the ACES II seat's stiff head pad and floor).
+fn settle_settings(sc: &Scenario) -> Settings {
+    let method = if sc.hold_during_settle { JointMethod::Multibody } else { sc.settings.method };
+    Settings { method, ..sc.settings }
+}
+
 /// What the settle changes in an assembly: the settled posture (body poses, re-chained through the
 /// joints), the joint frames of the initial posture (kept as the joint springs' neutral), and each
 /// belt's settled span reference lengths.
@@ -192,8 +201,10 @@ struct SettledPose {
     bodies: Vec<(Vector3<f64>, UnitQuaternion<f64>)>,
     /// Per joint: the child's joint frame.
     frames_in_child: Vec<UnitQuaternion<f64>>,
-    /// Per belt: span reference lengths \[m\].
+    /// Per belt: span reference lengths \[m\] (empty when the belts were off during the settle).
     belt_reference_m: Vec<Vec<f64>>,
+    /// Fit every belt to the settled posture ([`fit_belts`]): the belts were off during the settle.
+    refit_belts: bool,
 }
 
 impl SettledPose {
@@ -206,11 +217,48 @@ impl SettledPose {
         for (jd, f) in desc.joints.iter_mut().zip(&self.frames_in_child) {
             jd.frame_in_child = Some(*f);
         }
+        if self.refit_belts {
+            fit_belts(desc)?;
+        }
         for (b, r) in desc.belts.iter_mut().zip(&self.belt_reference_m) {
             b.belt = b.belt.clone().with_initial_reference(r.clone())?;
         }
         Ok(())
     }
+}
+
+/// The harness fitted to `desc`'s posture, as a seat test fits it once the occupant is seated: each
+/// belt's span lengths measured through its points in this posture (straight spans, the body points
+/// on their ellipsoids as the seat file routes them), its reference lengths from them and the seat's
+/// slack or pretension ([`BeltLaw::refitted`](crate::forces::belt::BeltLaw::refitted)).
+fn fit_belts(desc: &mut AssemblyDesc) -> Result<()> {
+    use crate::model::assembly::desc::Attachment;
+    let mut fitted = Vec::with_capacity(desc.belts.len());
+    for b in &desc.belts {
+        let xs = b
+            .points
+            .iter()
+            .map(|p| match p {
+                Attachment::Seat(name) => desc.seat.anchors.iter().find(|a| &a.name == name).map(|a| a.point),
+                Attachment::Body(body, x) => {
+                    desc.bodies.iter().find(|d| &d.name == body).map(|d| d.position + d.orientation * x)
+                }
+            })
+            .collect::<Option<Vec<_>>>()
+            .ok_or_else(|| {
+                Error::Numerical(format!("belt {}: a point's seat anchor or body is missing", b.name))
+            })?;
+        let spans = crate::forces::belt::BeltLaw::span_lengths(&xs);
+        fitted.push(
+            b.belt.refitted(spans).map_err(|e| {
+                Error::Numerical(format!("fitting belt {} to the seated occupant: {e}", b.name))
+            })?,
+        );
+    }
+    for (b, f) in desc.belts.iter_mut().zip(fitted) {
+        b.belt = f;
+    }
+    Ok(())
 }
 
 /// The outcome of a settle, to apply to every scenario that shares its pre-pulse configuration
@@ -242,8 +290,19 @@ impl Settled {
 /// point (ATB's rho = 0: with the deck's point of application the GEBOD 50th's forearms keep rocking
 /// on the side-seat planes' edges and never come to rest; the pulse run uses the scenario's contact
 /// point again).
-fn still(desc: &AssemblyDesc) -> AssemblyDesc {
+///
+/// With `hold` every joint is locked ([`AssemblyDesc::hold_joints`]): the posture's angles are held,
+/// the segment-segment contacts are off, and so is the harness (fitted after the settle).
+fn still(desc: &AssemblyDesc, hold: bool) -> AssemblyDesc {
     let mut d = desc.clone();
+    d.hold_joints = hold;
+    if hold {
+        // internal to the rigid body the locked occupant is: they cannot move its equilibrium, and
+        // against the joint locks' solver tolerance they only make it ring
+        d.ellipsoid_contacts.clear();
+        // the harness is fitted once the occupant is seated (`fit_belts`), not before
+        d.belts.clear();
+    }
     d.motion = SeatMotion::stationary();
     d.wind = Vec::new();
     d.wind_pressures = Vec::new();
@@ -260,7 +319,7 @@ pub fn settle_key(sc: &Scenario, max_settle_s: f64) -> String {
     let s = &sc.settings;
     let text = format!(
         "{:?}\n{:?}\n{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
-        still(sc.assembly.desc()),
+        still(sc.assembly.desc(), sc.hold_during_settle),
         Relaxation::of(sc),
         s.dt,
         s.settle_s,
@@ -292,7 +351,7 @@ pub fn settle_with(sc: &Scenario, max_settle_s: f64, relax: Relaxation) -> Resul
         return Ok(Settled { pose: None, report: SettleReport::skipped() });
     }
     let a = &sc.assembly;
-    let mut desc = still(a.desc());
+    let mut desc = still(a.desc(), sc.hold_during_settle);
     let mut chunk = sc.settings.settle_s;
     let mut total = 0.0;
     loop {
@@ -336,7 +395,7 @@ fn relax_once(
         duration_s: 0.0,
         record_every: 1,
         record_bodies: true,
-        ..sc.settings
+        ..settle_settings(sc)
     };
     let r = run(&a, &settings)?;
     // re-pose: orientations as settled; positions re-chained from the root through the joints so the
@@ -371,6 +430,7 @@ fn relax_once(
         bodies,
         frames_in_child: joints.iter().map(|j| j.frame_in_child).collect(),
         belt_reference_m: r.belt_span_reference_m.iter().map(|b| b[0].clone()).collect(),
+        refit_belts: desc.hold_joints,
     };
     Ok((pose, r.max_joint_gap_m[0]))
 }
@@ -380,8 +440,13 @@ fn relax_once(
 /// is the window mean (stiff-contact vibration averages out).
 fn check(sc: &Scenario, desc: &AssemblyDesc) -> Result<SettleStats> {
     let a = Assembly::new(desc.clone())?;
-    let settings =
-        Settings { settle_s: 0.0, duration_s: CHECK_S, record_every: 1, record_bodies: true, ..sc.settings };
+    let settings = Settings {
+        settle_s: 0.0,
+        duration_s: CHECK_S,
+        record_every: 1,
+        record_bodies: true,
+        ..settle_settings(sc)
+    };
     let r = run(&a, &settings)?;
     let m = a.total_mass();
     let g = desc.gravity;

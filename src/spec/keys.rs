@@ -228,9 +228,69 @@ pub static KEYS: &[Key] = &[
         },
     },
     Key {
+        name: "posture",
+        kind: Kind::Choice(&["ejection", "deck"]),
+        doc: "how the occupant is seated (`postures/*.ron`): `ejection` seats it against the back, cushion, head pad and floor and holds its angles while it settles; `deck` keeps the occupant file's own posture (a posture file: `--posture FILE`)",
+        example: "deck",
+        apply: |s, v, _| {
+            s.posture = Some(v.pick(&["ejection".to_string(), "deck".to_string()])?);
+            Ok(())
+        },
+    },
+    Key {
+        name: "posture.back_gap_m",
+        kind: Kind::Number("m"),
+        doc: "the posture's clearance between the torso and the seat back (the pelvis this far forward on the cushion), >= 0",
+        example: "0.02",
+        apply: |s, v, _| {
+            s.posture_back_gap_m = Some(v.num()?);
+            Ok(())
+        },
+    },
+    Key {
+        name: "posture.back_gap_in",
+        kind: Kind::Number("in"),
+        doc: "as `posture.back_gap_m`, in inches",
+        example: "1",
+        apply: |s, v, _| {
+            s.posture_back_gap_m = Some(v.num()? * INCH);
+            Ok(())
+        },
+    },
+    Key {
+        name: "posture.head_gap_m",
+        kind: Kind::Number("m"),
+        doc: "the posture's clearance between the head and the head pad (head forward of the pad), >= 0",
+        example: "0.05",
+        apply: |s, v, _| {
+            s.posture_head_gap_m = Some(v.num()?);
+            Ok(())
+        },
+    },
+    Key {
+        name: "posture.head_gap_in",
+        kind: Kind::Number("in"),
+        doc: "as `posture.head_gap_m`, in inches",
+        example: "2",
+        apply: |s, v, _| {
+            s.posture_head_gap_m = Some(v.num()? * INCH);
+            Ok(())
+        },
+    },
+    Key {
+        name: "posture.torso_lean_deg",
+        kind: Kind::Number("deg"),
+        doc: "the posture's extra torso pitch about the seat's y axis before seating (positive: top rearward), within +-45",
+        example: "-5",
+        apply: |s, v, _| {
+            s.posture_torso_lean_deg = Some(v.num()?);
+            Ok(())
+        },
+    },
+    Key {
         name: "joint_neutral",
         kind: Kind::Choice(&["deck", "posture"]),
-        doc: "zero-torque posture of the joint springs: the occupant file's joint frames (ATB) or the initial posture",
+        doc: "zero-torque posture of the joint springs: the occupant file's joint frames (ATB) or the initial (positioned) posture; default: the posture's (`ejection`: the initial posture)",
         example: "posture",
         apply: |s, v, _| {
             s.joint_neutral = Some(v.pick(&[JointNeutral::Deck, JointNeutral::Posture])?);
@@ -458,7 +518,7 @@ pub static KEYS: &[Key] = &[
     Key {
         name: "pitch.<SEGMENT>_deg",
         kind: Kind::Number("deg"),
-        doc: "extra initial pitch of a segment and everything distal to it about the seat's y axis (within +-90); the 1 g settle relaxes it back toward the joint springs' neutral unless `joint_neutral=posture` (which the settle holds) or `--no-settle`",
+        doc: "extra initial pitch of a segment and everything distal to it about the seat's y axis (within +-90); applied before the seating procedure, which then turns the head onto the head pad about the lower neck; the `ejection` posture holds it through the settle",
         example: "10",
         apply: |s, v, seg| {
             s.pitch_deg.insert(seg.to_string(), v.num()?);
@@ -486,7 +546,11 @@ pub fn apply(spec: &mut ScenarioSpec, kv: &str) -> Result<()> {
 
 /// Keys that set one quantity: a run names at most one key of a group (the belts' slack is set by
 /// length, in either unit, or by the tension it gives).
-const SAME_QUANTITY: &[&[&str]] = &[&["belt_slack_m", "belt_slack_in", "belt_pretension_n"]];
+const SAME_QUANTITY: &[&[&str]] = &[
+    &["belt_slack_m", "belt_slack_in", "belt_pretension_n"],
+    &["posture.back_gap_m", "posture.back_gap_in"],
+    &["posture.head_gap_m", "posture.head_gap_in"],
+];
 
 /// The key of `key=value` as written (trimmed; the whole text when there is no `=`).
 pub fn key_of(kv: &str) -> &str {

@@ -13,6 +13,7 @@ pub mod choice;
 pub mod common;
 pub mod keys;
 pub mod occupant;
+pub mod positioning;
 pub mod pulse;
 pub mod scenario;
 pub mod seat;

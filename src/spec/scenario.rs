@@ -105,7 +105,21 @@ pub struct ScenarioSpec {
     /// Joint method.
     #[serde(default)]
     pub method: JointMethod,
-    /// Neutral posture of the joint springs.
+    /// How the occupant is seated: a built-in posture (`ejection`, `deck`) or a posture file
+    /// (`spec::positioning`); `None`: `ejection` ([`DEFAULT_POSTURE`]).
+    #[serde(default)]
+    pub posture: Option<String>,
+    /// Override of the posture's clearance between the back segments and the back \[m\] (the pelvis
+    /// this much forward on the cushion), >= 0.
+    #[serde(default)]
+    pub posture_back_gap_m: Option<f64>,
+    /// Override of the posture's torso lean \[deg\] (positive: top rearward).
+    #[serde(default)]
+    pub posture_torso_lean_deg: Option<f64>,
+    /// Override of the posture's head clearance from the head pad \[m\] (head forward of the pad), >= 0.
+    #[serde(default)]
+    pub posture_head_gap_m: Option<f64>,
+    /// Neutral posture of the joint springs; `None`: the posture's, else the occupant file's.
     #[serde(default)]
     pub joint_neutral: Option<JointNeutral>,
     /// Override every belt's initial slack \[m\] (negative = pretension); `None` keeps the seat file's.
@@ -215,6 +229,8 @@ const MAX_SCALE: f64 = 1000.0;
 
 /// The default occupant (a built-in name): GEBOD 50th percentile male.
 pub const DEFAULT_OCCUPANT: &str = "gebod-50m";
+/// The default posture (a built-in name): the trained ejection posture, seated by the procedure.
+pub const DEFAULT_POSTURE: &str = "ejection";
 /// The default seat (a built-in name): ACES II on its deck pulse.
 pub const DEFAULT_SEAT: &str = "aces2";
 
@@ -232,6 +248,10 @@ impl ScenarioSpec {
             allow_unsettled: false,
             settle_damping_per_s: default_settle_damping(),
             method: JointMethod::Impulse,
+            posture: None,
+            posture_back_gap_m: None,
+            posture_torso_lean_deg: None,
+            posture_head_gap_m: None,
             joint_neutral: None,
             belt_slack_m: None,
             belt_pretension_n: None,
@@ -347,6 +367,25 @@ impl ScenarioSpec {
                     1.0 / max_dt_s(),
                     max_dt_s()
                 ),
+            ));
+        }
+        let max_gap = crate::limits::MAX_POSTURE_GAP_M;
+        for (f, g) in
+            [("posture_back_gap_m", self.posture_back_gap_m), ("posture_head_gap_m", self.posture_head_gap_m)]
+        {
+            if let Some(g) = g.filter(|g| !(g.is_finite() && (0.0..=max_gap).contains(g))) {
+                let why = format!(
+                    "{} m: a clearance must lie in [0, {max_gap} m] (limits::MAX_POSTURE_GAP_M)",
+                    crate::units::readable(g)
+                );
+                return Err(Error::invalid(src, f, why));
+            }
+        }
+        if let Some(a) = self.posture_torso_lean_deg.filter(|a| !(a.is_finite() && a.abs() <= 45.0)) {
+            return Err(Error::invalid(
+                src,
+                "posture_torso_lean_deg",
+                format!("{a} deg must lie in [-45, 45]"),
             ));
         }
         for (seg, d) in &self.pitch_deg {

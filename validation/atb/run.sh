@@ -23,7 +23,7 @@ declare -A SETS=(
 )
 for v in base nowind norotation seatframe_comp; do
   # shellcheck disable=SC2086
-  "$EG" simulate --occupant atb-95m --seat aces2 --no-settle --set contact_point="$CONTACT" --set belt_lift_off="$LIFT_OFF" ${SETS[$v]} --out "$OUT/$v" > "$OUT-$v.log" 2>&1 || { cat "$OUT-$v.log"; exit 1; }
+  "$EG" simulate --occupant atb-95m --seat aces2 --posture deck --no-settle --set contact_point="$CONTACT" --set belt_lift_off="$LIFT_OFF" ${SETS[$v]} --out "$OUT/$v" > "$OUT-$v.log" 2>&1 || { cat "$OUT-$v.log"; exit 1; }
   "$EG" atb compare "$OUT/$v" "$HERE/reference/$v.csv" --out "$HERE/$v" > /dev/null
 done
 python3 - "$HERE" <<'PY'

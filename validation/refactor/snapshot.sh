@@ -25,7 +25,7 @@ run() {
   echo "$?" > "$OUT/$name.rc"
 }
 run simulate_default "$EG" simulate --out "$OUT/simulate_default"
-run simulate_atb95 "$EG" simulate --occupant atb-95m --seat aces2 --no-settle --out "$OUT/simulate_atb95"
+run simulate_atb95 "$EG" simulate --occupant atb-95m --seat aces2 --posture deck --no-settle --out "$OUT/simulate_atb95"
 run simulate_deck "$EG" simulate --atb validation/atb/decks/ejection.lin --out "$OUT/simulate_deck"
 run simulate_human "$EG" simulate --atb validation/atb/decks/human.lin --out "$OUT/simulate_human"
 for d in validation/atb/decks/*.lin; do

@@ -74,7 +74,7 @@ t "cg.png: three panels, one unit each" 0 "^1000 1020$" -- python3 png_size.py f
 t "loads.png: five panels (forces and moments apart)" 0 "^1000 1600$" -- python3 png_size.py fh1/loads.png
 t "summary.png: a row of 4 responses per factor (2), a row of fits if any" 0 "^1800 (640|960)$" -- python3 png_size.py fh4/summary.png
 t "summary.png of the plan: 3 factor rows, a row of fits if any" 0 "^1800 (960|1280)$" -- python3 png_size.py fh3/summary.png
-"$EG" simulate --occupant atb-95m --seat aces2 --no-settle --duration 0.1 --out fh15 > /dev/null 2>&1
+"$EG" simulate --occupant atb-95m --seat aces2 --posture deck --no-settle --duration 0.1 --out fh15 > /dev/null 2>&1
 t "atb compare of a run with ATB's reference" 0 "wrote fhc" -- "$EG" atb compare fh15 "$ROOT/validation/atb/reference/base.csv" --out fhc
 t "atb compare: compare.png is a grid of three columns" 0 "^1800 [0-9]+$" -- python3 png_size.py fhc/compare.png
 t "fit --plot (SVG, to read its labels)" 0 "." -- "$EG" fit fh6/test01.csv --model bilinear --weight-lb 145 --plot fh16.svg

@@ -57,6 +57,8 @@ pub struct Imported {
     pub seat: SeatSpec,
     /// Card A.4.
     pub run: RunControl,
+    /// Whether a GEBOD body replaced the deck's occupant (its cards G were not written for it).
+    pub body_replaced: bool,
 }
 
 /// Read a `.lin` deck into specs. `body` (a GEBOD `.ain` body) replaces the deck occupant's segments
@@ -86,7 +88,7 @@ pub fn import(deck: &Deck, body: Option<&Body>) -> Result<Imported> {
     // what `simulate` checks when it loads the files, reported at the cards the values came from
     let occ = r.occupant_origins.check(&r.file, "occupant", validate::occupant(&r.file, &occupant))?;
     let st = r.seat_origins.check(&r.file, "seat", validate::seat(&r.file, &seat))?;
-    let imported = Imported { title, occupant, seat, run };
+    let imported = Imported { title, occupant, seat, run, body_replaced: body.is_some() };
     // and what it builds from them (force laws, friction, belts, motion): errors name the deck and
     // the contact, belt or function (the built model keeps no card lines)
     let deck = std::path::Path::new(&r.file);

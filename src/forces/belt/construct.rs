@@ -166,6 +166,18 @@ impl BeltLaw {
         Ok(self)
     }
 
+    /// The same belt (law, slack, point friction and surfaces) fitted to other span lengths
+    /// `span_lengths_m` \[m\]: its reference lengths taken afresh from them and the slack, as
+    /// [`new`](Self::new) does. The harness fitted to a body after it has been seated.
+    pub fn refitted(&self, span_lengths_m: Vec<f64>) -> Result<Self> {
+        let b = Self::new(self.law.clone(), span_lengths_m, self.slack, self.friction.clone())?;
+        if self.surfaces.iter().any(Option::is_some) {
+            b.with_surfaces(self.surfaces.clone())
+        } else {
+            Ok(b)
+        }
+    }
+
     /// A belt that slides without friction through every interior point (`mu = 0`, no locks).
     pub fn free_sliding(law: ForceLaw, span_lengths_m: Vec<f64>, slack: f64) -> Result<Self> {
         let n = span_lengths_m.len();

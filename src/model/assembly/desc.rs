@@ -224,6 +224,9 @@ pub struct AssemblyDesc {
     pub wind_pressures: Vec<WindLaw<VelocityPressure, PressureTable>>,
     /// Wind allocations (applied from t = 0 on; none during the settle).
     pub wind: Vec<WindDesc>,
+    /// Every joint locked (all six axes; no joint resistance): the occupant moves as one rigid body
+    /// in its initial posture. The settle of a posture that holds its angles (`hold_during_settle`).
+    pub hold_joints: bool,
 }
 
 /// An ellipsoid that shades a wind allocation: one fixed in the seat, in the seat frame (its `centre`

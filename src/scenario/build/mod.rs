@@ -27,6 +27,7 @@ mod harness;
 mod laws;
 mod motion;
 mod occupant;
+mod position;
 mod windblast;
 
 use nalgebra::Vector3;
@@ -36,14 +37,15 @@ use crate::model::assembly::desc::{AssemblyDesc, EdgeRule, SeatDesc};
 use crate::model::assembly::Assembly;
 use crate::model::body::{EjectionConfig, Occupant, Seat};
 use crate::model::ground::GroundFrame;
-use crate::model::load::{builtin_occupant, builtin_seat, load_occupant, load_seat};
-use crate::spec::scenario::{PlaneEdges, ScenarioSpec};
+use crate::model::load::{builtin_occupant, builtin_seat, load_occupant, load_positioning, load_seat};
+use crate::spec::scenario::{PlaneEdges, ScenarioSpec, DEFAULT_POSTURE};
 use crate::units::G;
 use crate::Result;
 use contacts::{contacts, seat_planes};
 use harness::harness;
 use motion::seat_motion;
 use occupant::{align_pin_axes, bodies, joints, pitched, quat};
+use position::{seat_occupant, with_angles, SeatingOverrides};
 use windblast::windblast;
 
 /// A built scenario, ready to run.
@@ -69,6 +71,9 @@ pub struct Scenario {
     /// Indices into the assembly's seat planes of the cushion (seat-pan) planes: those whose role is
     /// `Cushion` (`body::role`); `cushion_scale` acts on their contacts.
     pub cushion_planes: Vec<usize>,
+    /// Lock every joint during the 1 g settle (the posture's `hold_during_settle`): the occupant
+    /// settles as one rigid body in its positioned posture.
+    pub hold_during_settle: bool,
     /// Modelling simplifications that apply to this scenario.
     pub notes: Vec<String>,
 }
@@ -122,9 +127,25 @@ fn build_checked(spec: &ScenarioSpec, src: &str, occ: Occupant, mut seat: Seat) 
     )?;
     let config = EjectionConfig::new(occ, seat)?;
     let (occ, seat) = (&config.occupant, &config.seat);
-    let posture = pitched(occ, &occ.posture, &spec.pitch_deg, src)?;
+    let (positioning, posture_src) = load_positioning(spec.posture.as_deref().unwrap_or(DEFAULT_POSTURE))?;
+    let angled = with_angles(occ, &positioning, &posture_src)?;
+    let over = SeatingOverrides {
+        back_gap_m: spec.posture_back_gap_m,
+        torso_lean_deg: spec.posture_torso_lean_deg,
+        head_gap_m: spec.posture_head_gap_m,
+    };
+    let positioned = seat_occupant(
+        occ,
+        seat,
+        pitched(occ, &angled, &spec.pitch_deg, src)?,
+        &positioning,
+        over,
+        &posture_src,
+    )?;
+    notes.extend(positioned.notes);
+    let posture = positioned.posture;
     let (bodies, ell_index) = bodies(occ, seat, &posture);
-    let mut joints = joints(spec, occ, &mut notes)?;
+    let mut joints = joints(spec, occ, positioning.joint_neutral, &mut notes)?;
     if spec.align_pin_axes {
         align_pin_axes(&bodies, &mut joints, &mut notes);
     }
@@ -169,6 +190,7 @@ fn build_checked(spec: &ScenarioSpec, src: &str, occ: Occupant, mut seat: Seat) 
         },
         wind_pressures,
         wind,
+        hold_joints: false,
     };
     Ok(Scenario {
         spec: spec.clone(),
@@ -180,6 +202,7 @@ fn build_checked(spec: &ScenarioSpec, src: &str, occ: Occupant, mut seat: Seat) 
         pulse_time_s: grid,
         pulse_accel_mps2: pulse_accel,
         cushion_planes: pan,
+        hold_during_settle: positioning.hold_during_settle,
         notes,
     })
 }

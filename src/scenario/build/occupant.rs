@@ -108,8 +108,15 @@ pub(super) fn bodies(occ: &Occupant, seat: &Seat, posture: &Posture) -> (Vec<Bod
 }
 
 /// The occupant's joints with their resistance (spring cards or E.7 tables); a note names the E.7 joints.
-pub(super) fn joints(spec: &ScenarioSpec, occ: &Occupant, notes: &mut Vec<String>) -> Result<Vec<JointDesc>> {
-    let neutral = spec.joint_neutral.unwrap_or(match occ.spring_neutral {
+/// The springs' neutral: the scenario's `joint_neutral`, else the posture's (`posture_neutral`), else
+/// the occupant file's.
+pub(super) fn joints(
+    spec: &ScenarioSpec,
+    occ: &Occupant,
+    posture_neutral: Option<JointNeutral>,
+    notes: &mut Vec<String>,
+) -> Result<Vec<JointDesc>> {
+    let neutral = spec.joint_neutral.or(posture_neutral).unwrap_or(match occ.spring_neutral {
         crate::spec::occupant::SpringNeutral::JointFrames => JointNeutral::Deck,
         crate::spec::occupant::SpringNeutral::InitialPosture => JointNeutral::Posture,
     });

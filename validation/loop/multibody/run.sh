@@ -12,7 +12,7 @@ TMP="$(mktemp -d)"; trap 'rm -rf "$TMP"' EXIT
 for row in "5842:13.2,36.34,0.149,0.182" "5843:15.5,45.5,0.170,0.169" "5850:19.4,37.72,0.154,0.172"; do
     n=${row%%:*}; p=${row#*:}
     # the tower seat does not bring the occupant to rest within the default settle: go on anyway
-    ./target/release/egress simulate --occupant gebod-50m --seat tower --tower "$p" --duration 0.3 --allow-unsettled --set contact_point=deepest --set plane_edges=point --set belt_lift_off=false --out "$TMP/$n" > /dev/null
+    ./target/release/egress simulate --occupant gebod-50m --seat tower --tower "$p" --duration 0.3 --allow-unsettled --posture deck --set contact_point=deepest --set plane_edges=point --set belt_lift_off=false --out "$TMP/$n" > /dev/null
     cp "$TMP/$n/cg.csv" "$TMP/gebod-$n.csv"
 done
 ./target/release/egress loop "$TMP"/gebod-*.csv --weight-lb 173.55 --sigma-accel 0.49 --out "$OUT" > "$TMP/stdout.txt"
