@@ -608,6 +608,33 @@ fn unphysical_parameters_are_errors_not_panics() {
 // Properties
 
 proptest! {
+    /// `ForceLaw::trial` is the force a step would give, bit for bit, from any history (loading,
+    /// unloading, reloading, inside and past the spike's range), and leaves the history as it was.
+    #[test]
+    fn trial_force_is_the_step_force_bit_for_bit(
+        r in 0.05f64..=1.0, g in 0.0f64..0.9,
+        path in proptest::collection::vec(-0.01f64..0.05, 1..120),
+        tries in proptest::collection::vec(-0.01f64..0.06, 1..8),
+    ) {
+        let loading = ForceFunction::table(&[(0.0, 0.0), (0.01, 1.0e3), (0.03, 5.0e3), (0.05, 6.0e3)]).unwrap();
+        let spike = ForceFunction::table(&[(0.0, 100.0), (0.02, 100.0)]).unwrap();
+        let r_fn = ForceFunction::table(&[(0.0, r), (0.05, r.min(0.9))]).unwrap();
+        let g_fn = ForceFunction::table(&[(0.0, g), (0.05, 0.5 * g)]).unwrap();
+        let law = ForceLaw::hysteretic_fn(loading, Some(spike), r_fn, g_fn).unwrap();
+        let mut st = ContactState::default();
+        for d in path {
+            for &e in &tries {
+                let before = st;
+                let by_trial = law.trial(&st, e, 0.0);
+                let by_step = law.step(&mut st.clone(), e, 0.0);
+                prop_assert_eq!(by_trial.to_bits(), by_step.to_bits());
+                prop_assert_eq!(st, before);
+            }
+            prop_assert_eq!(law.trial(&st, d, 0.0).to_bits(), law.step(&mut st.clone(), d, 0.0).to_bits());
+            law.step(&mut st, d, 0.0);
+        }
+    }
+
     #[test]
     fn contact_force_is_never_negative(
         r in 0.05f64..=1.0, g in 0.0f64..0.9,

@@ -195,6 +195,64 @@ impl ForceLaw {
         }
     }
 
+    /// The force magnitude \[N\] that [`step`](Self::step) would return at `(d, d_rate)` (same
+    /// units), without advancing `state`: bit for bit `self.step(&mut state.clone(), d, d_rate)`.
+    /// One trial; a root find that tries many deflections from one history prepares it once with
+    /// [`trial_from`](Self::trial_from) and calls [`trial_force`](Self::trial_force). Never negative.
+    pub fn trial(&self, state: &ContactState, d: f64, d_rate: f64) -> f64 {
+        self.trial_force(&self.trial_from(state), d, d_rate)
+    }
+
+    /// Prepare trials from the history `state`: what a step would build from it that does not
+    /// depend on the deflection it steps to (the unloading curve if it unloads, the reloading cubic
+    /// if it reloads), built once with the step's own code.
+    pub fn trial_from(&self, state: &ContactState) -> Trial {
+        let (mut down, mut up) = (*state, *state);
+        if let ForceLaw::Hysteretic { loading, spike, .. } = self {
+            down.begin_unloading();
+            up.begin_reloading(loading, spike.as_ref());
+        }
+        Trial { at: *state, down, up }
+    }
+
+    /// The force magnitude \[N\] that [`step`](Self::step) would return at `(d, d_rate)` (same units)
+    /// from the history `trial` was prepared from, bit for bit, without advancing it. On the loading
+    /// envelope (past `Dmax`) it skips what the step would build for later steps (the new unloading
+    /// curve: `R`, `G` and the loading energy) and evaluates only the envelope the force is read
+    /// from; below `Dmax` it reads the prepared curves. Never negative.
+    #[inline]
+    pub fn trial_force(&self, trial: &Trial, d: f64, d_rate: f64) -> f64 {
+        let ForceLaw::Hysteretic { loading, spike, .. } = self else {
+            let mut h = trial.at;
+            return self.step(&mut h, d, d_rate);
+        };
+        let spike = spike.as_ref();
+        let d = d.max(0.0);
+        let at = &trial.at;
+        // the branches of `commit`, in its order; `force` reads neither `d_prev` nor `r_max`
+        let after = if d == at.d_prev {
+            at
+        } else if d >= at.d_max {
+            // `commit`'s loading branch sets `d_max = d` and ends the spike past its range; `force`
+            // then reads the envelope at `d` (0 for `d <= 0`) with that spike flag
+            if d <= 0.0 {
+                return 0.0;
+            }
+            let spike_active = at.spike_active && !spike.is_some_and(|f| d >= f.x_end());
+            let f = loading.of_deflection(d);
+            let f = match spike {
+                Some(sp) if spike_active => f + sp.of_deflection(d),
+                _ => f,
+            };
+            return f.max(0.0);
+        } else if d < at.d_prev {
+            &trial.down
+        } else {
+            &trial.up
+        };
+        after.force(d, loading, spike).max(0.0)
+    }
+
     fn commit(
         &self,
         s: &mut ContactState,
@@ -223,28 +281,30 @@ impl ForceLaw {
                 s.set_quadratic(d, top_force, rv * loading.energy(d));
             }
         } else if d < s.d_prev {
-            s.spike_active = false;
-            if let Some(c) = s.reload.take() {
-                // Reversal while reloading at d_prev: new quadratic through the cubic's point there.
-                let top = s.d_prev;
-                let path = s.quad_area(c.x1) + c.area(top);
-                s.set_quadratic(top, c.eval(top), s.r_max * path);
-            }
-        } else if !s.elastic && s.reload.is_none() {
-            // Reloading starts from d_prev (the lowest point since unloading began).
-            s.spike_active = false;
-            let x1 = s.d_prev.max(s.dg);
-            let y2 = s.envelope(s.d_max, loading, spike);
-            s.reload = Some(Cubic::blend(
-                x1,
-                s.quad(x1),
-                s.quad_slope(x1),
-                s.d_max,
-                y2,
-                loading.slope_of_deflection(s.d_max),
-            ));
+            s.begin_unloading();
+        } else {
+            s.begin_reloading(loading, spike);
         }
         s.d_prev = d;
+    }
+}
+
+/// What a step from one history would build whatever deflection it steps to, prepared once for many
+/// trial deflections ([`ForceLaw::trial_from`], [`ForceLaw::trial_force`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Trial {
+    /// The history itself.
+    at: ContactState,
+    /// The history after a step below its last deflection (unloading).
+    down: ContactState,
+    /// The history after a step above its last deflection but below `Dmax` (reloading).
+    up: ContactState,
+}
+
+impl Default for Trial {
+    fn default() -> Self {
+        let s = ContactState::default();
+        Self { at: s, down: s, up: s }
     }
 }
 
@@ -301,6 +361,39 @@ impl ContactState {
     /// times unit of `D`]; `None` when unloading is elastic (along the loading curve).
     pub fn unloading_energy(&self) -> Option<f64> {
         (!self.elastic).then(|| self.quad_area(self.top))
+    }
+
+    /// What `commit` does on a step below `d_prev` (unloading), none of which depends on the new
+    /// deflection: the spike ends, and a reversal while reloading at `d_prev` gets a new quadratic
+    /// through the cubic's point there.
+    fn begin_unloading(&mut self) {
+        self.spike_active = false;
+        if let Some(c) = self.reload.take() {
+            let top = self.d_prev;
+            let path = self.quad_area(c.x1) + c.area(top);
+            self.set_quadratic(top, c.eval(top), self.r_max * path);
+        }
+    }
+
+    /// What `commit` does on a step above `d_prev` but below `Dmax` (reloading), none of which
+    /// depends on the new deflection: unless unloading is elastic or a reload is under way,
+    /// reloading starts from `d_prev` (the lowest point since unloading began), along ATB's cubic
+    /// back to the envelope at `Dmax`.
+    fn begin_reloading(&mut self, loading: &ForceFunction, spike: Option<&ForceFunction>) {
+        if self.elastic || self.reload.is_some() {
+            return;
+        }
+        self.spike_active = false;
+        let x1 = self.d_prev.max(self.dg);
+        let y2 = self.envelope(self.d_max, loading, spike);
+        self.reload = Some(Cubic::blend(
+            x1,
+            self.quad(x1),
+            self.quad_slope(x1),
+            self.d_max,
+            y2,
+            loading.slope_of_deflection(self.d_max),
+        ));
     }
 
     fn envelope(&self, d: f64, loading: &ForceFunction, spike: Option<&ForceFunction>) -> f64 {

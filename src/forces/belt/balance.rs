@@ -35,6 +35,9 @@ impl BeltLaw {
     /// Leaves the new reference lengths in `st.reference_m` and the span tensions in `st.t_try`.
     pub(super) fn balance(&self, st: &mut BeltState, sec: &Section) {
         let (a, b) = (sec.first, sec.end);
+        for k in a..b {
+            st.trial[k] = self.law.trial_from(&st.history[k]);
+        }
         for j in a + 1..b {
             let mu = match self.friction[j] {
                 PointFriction::Coulomb { mu } => mu,

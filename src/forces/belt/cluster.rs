@@ -5,10 +5,9 @@ use super::{BeltLaw, BeltState};
 
 impl BeltLaw {
     /// Tension [N] of span `k` at strain `e` [-], from the span's history at the step's start (the
-    /// history is not advanced) and this step's strain rate.
+    /// history is not advanced; `st.trial[k]`, prepared from it) and this step's strain rate.
     fn tension_of_strain(&self, st: &BeltState, k: usize, e: f64) -> f64 {
-        let mut h = st.history[k];
-        self.law.step(&mut h, e, st.rate[k])
+        self.law.trial_force(&st.trial[k], e, st.rate[k])
     }
 
     /// The reference length [m] at which span `k` carries tension `target` [N] (`>= 0`; history at

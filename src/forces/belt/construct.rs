@@ -4,7 +4,7 @@
 use nalgebra::Vector3;
 
 use super::{BeltLaw, BeltState, BeltSurface, Mode, PointFriction, Section};
-use crate::forces::contact::{ContactState, ForceLaw};
+use crate::forces::contact::{ContactState, ForceLaw, Trial};
 use crate::{Error, Result};
 
 impl BeltLaw {
@@ -218,6 +218,7 @@ impl BeltLaw {
             reference_m,
             section_total_m,
             history: vec![ContactState::default(); m],
+            trial: vec![Trial::default(); m],
             tension_n: vec![0.0; m],
             strain: vec![0.0; m],
             unconverged_steps: 0,

@@ -112,7 +112,7 @@ mod step;
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::forces::contact::{ContactState, ForceLaw};
+use crate::forces::contact::{ContactState, ForceLaw, Trial};
 
 /// How belt material passes a belt point.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -209,6 +209,8 @@ pub struct BeltState {
     section_total_m: Vec<f64>,
     /// Loading history of each span, in strain.
     history: Vec<ContactState>,
+    /// Scratch: each span's history prepared for this step's trial strains (the friction balance).
+    trial: Vec<Trial>,
     /// Last step: tension of each span [N].
     tension_n: Vec<f64>,
     /// Last step: strain of each span [-] (negative = slack).
