@@ -32,6 +32,10 @@ pub struct Settings {
     /// Recompute the wind load every this many steps (>= 1); in between, the last load is held
     /// (zero-order hold; see [`stages::wind`]).
     pub wind_every: usize,
+    /// Tolerance of the wind grid's geometry refresh \[m\], `>= 0`: the loaded cells and their centre
+    /// of pressure are held until the configuration has shifted by more than this
+    /// ([`crate::forces::wind_refresh`]); 0 (the default) refreshes every step.
+    pub wind_refresh_m: f64,
     /// Also record every body's kinematics and applied loads (for joint loads and segment
     /// accelerations in post-processing).
     pub record_bodies: bool,
@@ -49,6 +53,7 @@ impl Default for Settings {
             record_every: 1,
             pgs_iterations: 4,
             wind_every: 1,
+            wind_refresh_m: 0.0,
             record_bodies: false,
         }
     }
@@ -74,6 +79,9 @@ impl Settings {
         }
         if self.wind_every == 0 {
             return bad("wind_every", "must be >= 1".into());
+        }
+        if !(self.wind_refresh_m.is_finite() && self.wind_refresh_m >= 0.0) {
+            return bad("wind_refresh_m", format!("{} m must be finite and >= 0", self.wind_refresh_m));
         }
         Ok(())
     }
@@ -194,7 +202,12 @@ pub fn run(assembly: &Assembly, settings: &Settings) -> Result<Record> {
                 Stage::Contacts => stages::contacts(assembly, &mut s),
                 Stage::JointResistance => stages::joint_resistance(assembly, &mut s, dt),
                 Stage::Belts => stages::belts(assembly, &mut s),
-                Stage::Wind => stages::wind(assembly, &mut s, n % settings.wind_every as i64 == 0),
+                Stage::Wind => stages::wind(
+                    assembly,
+                    &mut s,
+                    n % settings.wind_every as i64 == 0,
+                    settings.wind_refresh_m,
+                ),
                 Stage::SettleDamping => stages::settle_damping(assembly, &mut s, settings.settle_damping),
                 Stage::Record => {
                     if n >= 0 && n % settings.record_every as i64 == 0 {

@@ -13,7 +13,8 @@ use crate::engine::world::World;
 use crate::forces::ellipsoid::{ellipsoid_ellipsoid_from, plane_ellipsoid, ContactPlane, PosedEllipsoid};
 use crate::forces::joint::JointMotion;
 use crate::forces::section::plane_ellipsoid_section;
-use crate::forces::wind::{area_load, grid_load, velocity_pressure_ground};
+use crate::forces::wind::{area_load, velocity_pressure_ground};
+use crate::forces::wind_refresh::held_grid_load;
 use crate::model::assembly::desc::EdgeRule;
 use crate::model::assembly::desc::WindBlockerDesc;
 use crate::model::assembly::{Assembly, ResolvedBeltPoint};
@@ -298,14 +299,16 @@ pub fn belts(a: &Assembly, s: &mut State) {
 /// (the velocity law from the named C.G.'s velocity relative to the ground, per ground-axes
 /// component), then each allocation's load on its body ellipsoid beyond its wind plane, shaded by
 /// its blockers; force and moment on the body. With `update` false the last loads are applied again
-/// (zero-order hold between updates, [`crate::engine::run::Settings::wind_every`]).
-pub fn wind(a: &Assembly, s: &mut State, update: bool) {
+/// (zero-order hold between updates, [`crate::engine::run::Settings::wind_every`]). A grid
+/// allocation's geometry is refreshed when its configuration has shifted by more than
+/// `refresh_m` \[m\] (0: every update; [`crate::forces::wind_refresh`]).
+pub fn wind(a: &Assembly, s: &mut State, update: bool, refresh_m: f64) {
     let d = a.desc();
     if s.t < 0.0 || d.wind.is_empty() {
         return;
     }
     if update || s.t == 0.0 {
-        wind_loads(a, s);
+        wind_loads(a, s, refresh_m);
     }
     for (k, w) in a.wind().iter().enumerate() {
         s.force[w.body] += s.wind_force[k];
@@ -315,7 +318,7 @@ pub fn wind(a: &Assembly, s: &mut State, update: bool) {
 
 /// The wind laws' pressures at `t` and each allocation's load, into `s.wind_force` / `s.wind_moment`
 /// (scratch vectors of the state reused, no allocation per step).
-fn wind_loads(a: &Assembly, s: &mut State) {
+fn wind_loads(a: &Assembly, s: &mut State, refresh_m: f64) {
     let d = a.desc();
     let to_ground = d.ground.to_ground;
     let mut pressure = std::mem::take(&mut s.wind_pressure);
@@ -355,7 +358,7 @@ fn wind_loads(a: &Assembly, s: &mut State) {
                     }),
                     WindBlockerDesc::Body(..) => None,
                 }));
-                grid_load(&ell, &kin.position, &plane, &p, &blockers)
+                held_grid_load(&mut s.wind_held[k], refresh_m, &ell, &kin.position, &plane, &p, &blockers)
             }
             WindMethod::EntireArea => area_load(&ell, &kin.position, &plane, &p),
         };

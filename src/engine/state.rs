@@ -46,6 +46,9 @@ pub struct State {
     pub wind_pressure: Vec<Vector3<f64>>,
     /// Scratch: the blocking ellipsoids of one wind allocation, engine frame.
     pub wind_blockers: Vec<crate::forces::ellipsoid::PosedEllipsoid>,
+    /// Each wind allocation's grid geometry at its last refresh (grid method with a refresh
+    /// tolerance; `None` before the first, [`crate::forces::wind_refresh`]).
+    pub wind_held: Vec<Option<crate::forces::wind_refresh::HeldGrid>>,
     /// This step: elastic energy stored in contacts, belts and joint springs \[J\].
     pub elastic_energy: f64,
     /// Scratch per belt: point positions, engine frame \[m\].
@@ -80,6 +83,7 @@ impl State {
             wind_moment: vec![Vector3::zeros(); d.wind.len()],
             wind_pressure: Vec::with_capacity(d.wind_pressures.len()),
             wind_blockers: Vec::with_capacity(crate::forces::wind::MAX_BLOCKERS),
+            wind_held: vec![None; d.wind.len()],
             elastic_energy: 0.0,
             belt_points: d.belts.iter().map(|b| vec![Vector3::zeros(); b.points.len()]).collect(),
             belt_forces: d.belts.iter().map(|b| vec![Vector3::zeros(); b.points.len()]).collect(),

@@ -12,6 +12,7 @@
 //! * [`joint_function`]: ATB joint-torque functions (E.7), flexure torque tables of angle and azimuth.
 //! * [`belt`]: harness belts through routing points.
 //! * [`wind`]: windblast pressure and loaded area (ATB's grid and entire-area methods).
+//! * [`wind_refresh`]: the wind grid's geometry held between refreshes, refreshed on motion.
 
 pub mod belt;
 pub mod contact;
@@ -21,3 +22,4 @@ pub mod joint;
 pub mod joint_function;
 pub mod section;
 pub mod wind;
+pub mod wind_refresh;

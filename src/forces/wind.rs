@@ -58,9 +58,16 @@ pub struct WindLoad {
 }
 
 /// Whether no part of `e` lies on the exposed side of `plane` (ATB's gate before either method).
-fn wholly_sheltered(e: &PosedEllipsoid, plane: &ContactPlane) -> bool {
+pub fn wholly_sheltered(e: &PosedEllipsoid, plane: &ContactPlane) -> bool {
     let n = plane.normal.into_inner();
     plane.height(&e.centre) - e.extent(&n) > 0.0
+}
+
+/// Whether all of `e` lies on the exposed side of `plane` (the grid method then tests no cell
+/// against the plane).
+pub fn wholly_exposed(e: &PosedEllipsoid, plane: &ContactPlane) -> bool {
+    let n = plane.normal.into_inner();
+    plane.height(&e.centre) + e.extent(&n) <= 0.0
 }
 
 /// A ray-ellipsoid test prepared for rays `q + s e3` with `q = c0 + a u1 + b u2` (grid coordinates
@@ -257,9 +264,52 @@ pub fn grid_load(
     p: &Vector3<f64>,
     blockers: &[PosedEllipsoid],
 ) -> WindLoad {
+    grid_geometry(e, cg, plane, p, blockers).map_or_else(WindLoad::default, |g| g.load(p))
+}
+
+/// What [`grid_load`] finds of the grid, before the pressure's magnitude is applied: the loaded
+/// cells, each cell's area and the sum of their moment arms. Depends on the pressure's direction
+/// only; [`GridGeometry::load`] applies the pressure.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GridGeometry {
+    /// Number of loaded cells [-] (a whole number, as a float).
+    pub cells: f64,
+    /// Projected area of one cell [m^2]: `|u1| |u2| / 100`.
+    pub cell_area: f64,
+    /// Sum over the loaded cells of the windward point's offset from the body's C.G., without its
+    /// component along the wind (which has no moment) [m], world frame.
+    pub arm: Vector3<f64>,
+}
+
+impl GridGeometry {
+    /// The load of pressure `p` [Pa, world frame] on these cells: force `N dA p` \[N\], moment
+    /// `arm x (p dA)` [N m] about the C.G., world frame; exactly [`grid_load`]'s arithmetic.
+    #[inline]
+    pub fn load(&self, p: &Vector3<f64>) -> WindLoad {
+        self.load_with_arm(p, &self.arm)
+    }
+
+    /// [`load`](Self::load) with the cells' summed arm replaced by `arm` [m, world frame] (the arm
+    /// carried with the body since the geometry was found).
+    #[inline]
+    pub fn load_with_arm(&self, p: &Vector3<f64>, arm: &Vector3<f64>) -> WindLoad {
+        let f_cell = p * self.cell_area;
+        WindLoad { force: f_cell * self.cells, moment: arm.cross(&f_cell), area: self.cell_area * self.cells }
+    }
+}
+
+/// [`grid_load`]'s grid: `None` where the load is zero whatever the pressure's magnitude (`p` zero or
+/// not finite, or the ellipsoid wholly sheltered); arguments as [`grid_load`]'s.
+pub fn grid_geometry(
+    e: &PosedEllipsoid,
+    cg: &Vector3<f64>,
+    plane: &ContactPlane,
+    p: &Vector3<f64>,
+    blockers: &[PosedEllipsoid],
+) -> Option<GridGeometry> {
     let pn = p.norm();
     if pn == 0.0 || !pn.is_finite() || wholly_sheltered(e, plane) {
-        return WindLoad::default();
+        return None;
     }
     let e3 = p / pn;
     let u = silhouette(e, &e3);
@@ -291,7 +341,7 @@ pub fn grid_load(
     near.sort_unstable_by_key(|(_, upstream, _)| !*upstream);
     let near = &*near;
     let n = plane.normal.into_inner();
-    let all_exposed = plane.height(&e.centre) + e.extent(&n) <= 0.0;
+    let all_exposed = wholly_exposed(e, plane);
     // the height above the plane of the windward point c0 + x u1 + y u2 + s e3, term by term
     let (h_c, h_x, h_y, h_s) = (plane.height(&c0), n.dot(&u[0]), n.dot(&u[1]), n.dot(&e3));
     let ys = &GRID_COORDS;
@@ -375,10 +425,9 @@ pub fn grid_load(
     }
     let cells = cells as f64;
     let da = u[0].norm() * u[1].norm() / (GRID_STEPS * GRID_STEPS) as f64;
-    let f_cell = p * da;
     // windward points c0 + x u1 + y u2 + s e3: the e3 part has no moment (the force is along e3)
     let arm = (c0 - cg) * cells + u[0] * (GRID_H * sum_i as f64) + u[1] * (GRID_H * sum_j as f64);
-    WindLoad { force: f_cell * cells, moment: arm.cross(&f_cell), area: da * cells }
+    Some(GridGeometry { cells, cell_area: da, arm })
 }
 
 /// Grid cells in one row of the grid (`j = -GRID_STEPS..=GRID_STEPS`), each a bit of a row mask.

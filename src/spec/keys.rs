@@ -408,10 +408,20 @@ pub static KEYS: &[Key] = &[
     Key {
         name: "wind_every_steps",
         kind: Kind::Count,
-        doc: "recompute the wind load every this many steps, holding it in between",
+        doc: "recompute the whole wind load (geometry and pressure) every this many steps, holding it in between; `wind_refresh_m` holds the geometry only, refreshed on motion",
         example: "5",
         apply: |s, v, _| {
             s.wind_every_steps = v.count()?;
+            Ok(())
+        },
+    },
+    Key {
+        name: "wind_refresh_m",
+        kind: Kind::Number("m"),
+        doc: "refresh a wind grid's blocking, exposed area and centre of pressure only when its blockers, wind plane or wind direction have shifted by more than this relative to its ellipsoid (the pressure still every step; 0, the default: every step)",
+        example: "0.002",
+        apply: |s, v, _| {
+            s.wind_refresh_m = v.num()?;
             Ok(())
         },
     },

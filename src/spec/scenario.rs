@@ -159,6 +159,12 @@ pub struct ScenarioSpec {
     /// the deck's C.G. path over the catapult phase by 0.1 % of its excursion and runs 1.8x faster.
     #[serde(default = "one_step")]
     pub wind_every_steps: usize,
+    /// Tolerance of the wind grid's geometry refresh \[m\], `>= 0`: a grid allocation's loaded cells
+    /// and centre of pressure are held until the blockers, the wind plane or the wind direction have
+    /// shifted by more than this relative to its ellipsoid (`forces/wind_refresh.rs`); the pressure is
+    /// applied every step. 0 (the default) refreshes every step, exactly. Written only when set.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub wind_refresh_m: f64,
     /// Where plane-contact forces act.
     #[serde(default)]
     pub contact_point: ContactPoint,
@@ -203,6 +209,10 @@ fn default_settle_damping() -> f64 {
 fn one() -> f64 {
     1.0
 }
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
 fn one_step() -> usize {
     1
 }
@@ -247,6 +257,7 @@ impl ScenarioSpec {
             seat_rotation: true,
             wind: true,
             wind_every_steps: 1,
+            wind_refresh_m: 0.0,
             contact_point: ContactPoint::Deck,
             belt_lift_off: false,
             plane_edges: PlaneEdges::Deck,
@@ -330,6 +341,10 @@ impl ScenarioSpec {
         }
         if self.wind_every_steps == 0 {
             return Err(Error::invalid(src, "wind_every_steps", "must be >= 1"));
+        }
+        if !(self.wind_refresh_m.is_finite() && self.wind_refresh_m >= 0.0) {
+            let why = format!("{} m must be finite and >= 0", self.wind_refresh_m);
+            return Err(Error::invalid(src, "wind_refresh_m", why));
         }
         use crate::limits::{check, MAX_SETTLE_STEPS, MAX_STEPS};
         check(self.duration_s, self.dt_s, MAX_STEPS, "steps")

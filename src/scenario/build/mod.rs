@@ -195,6 +195,7 @@ fn settings(spec: &ScenarioSpec) -> Settings {
         record_every: 1,
         pgs_iterations: 4,
         wind_every: spec.wind_every_steps,
+        wind_refresh_m: spec.wind_refresh_m,
         record_bodies: true,
     }
 }
