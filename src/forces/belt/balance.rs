@@ -38,6 +38,7 @@ impl BeltLaw {
         for k in a..b {
             st.trial[k] = self.law.trial_from(&st.history[k]);
         }
+        self.bracket_tensions(st, a, b);
         for j in a + 1..b {
             let mu = match self.friction[j] {
                 PointFriction::Coulomb { mu } => mu,

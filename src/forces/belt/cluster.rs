@@ -3,6 +3,16 @@
 
 use super::{BeltLaw, BeltState};
 
+/// The strain [-] at which a span's tension is tested for a zero target: a tension there means the
+/// span is taut at its reference length.
+const TINY_STRAIN: f64 = 1e-14;
+
+/// The first upper strain [-] of a span's reference-length search: twice the span's strain at the
+/// last step `strain` [-], at least 1e-4.
+fn first_upper_strain(strain: f64) -> f64 {
+    (2.0 * strain).max(1e-4)
+}
+
 impl BeltLaw {
     /// Tension [N] of span `k` at strain `e` [-], from the span's history at the step's start (the
     /// history is not advanced; `st.trial[k]`, prepared from it) and this step's strain rate.
@@ -22,12 +32,14 @@ impl BeltLaw {
             return 0.0;
         }
         let g = |e: f64| self.tension_of_strain(st, k, e) - target;
-        if target == 0.0 && g(1e-14) > 0.0 {
-            return l / (1.0 + 1e-14);
+        // the tensions at the strains every search of this span tries first, found once a step
+        let [t_zero, t_tiny, t_first] = st.bracket_n[k];
+        if target == 0.0 && t_tiny - target > 0.0 {
+            return l / (1.0 + TINY_STRAIN);
         }
-        let (mut lo, mut glo) = (0.0, g(0.0).min(0.0));
-        let mut hi = (2.0 * st.strain[k]).max(1e-4);
-        let mut ghi = g(hi);
+        let (mut lo, mut glo) = (0.0, (t_zero - target).min(0.0));
+        let mut hi = first_upper_strain(st.strain[k]);
+        let mut ghi = t_first - target;
         while ghi <= 0.0 {
             (lo, glo) = (hi, ghi);
             hi *= 4.0;
@@ -43,6 +55,21 @@ impl BeltLaw {
             Err((lo, hi)) => 0.5 * (lo + hi),
         };
         l / (1.0 + e)
+    }
+
+    /// Fill `st.bracket_n` for spans `a..b`: each span's tension at strain 0, at [`TINY_STRAIN`] and at
+    /// its first upper strain ([`first_upper_strain`]), the strains every
+    /// [`reference_for`](Self::reference_for) of the span tries first whatever its target (the
+    /// history and the rate are the step's, so these do not change within it).
+    pub(super) fn bracket_tensions(&self, st: &mut BeltState, a: usize, b: usize) {
+        for k in a..b {
+            let first = first_upper_strain(st.strain[k]);
+            st.bracket_n[k] = [
+                self.tension_of_strain(st, k, 0.0),
+                self.tension_of_strain(st, k, TINY_STRAIN),
+                self.tension_of_strain(st, k, first),
+            ];
+        }
     }
 
     /// Solve one cluster, spans `c0 .. c1` joined by slipping points with tension ratios

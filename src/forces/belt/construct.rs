@@ -219,6 +219,7 @@ impl BeltLaw {
             section_total_m,
             history: vec![ContactState::default(); m],
             trial: vec![Trial::default(); m],
+            bracket_n: vec![[0.0; 3]; m],
             tension_n: vec![0.0; m],
             strain: vec![0.0; m],
             unconverged_steps: 0,

@@ -211,6 +211,9 @@ pub struct BeltState {
     history: Vec<ContactState>,
     /// Scratch: each span's history prepared for this step's trial strains (the friction balance).
     trial: Vec<Trial>,
+    /// Scratch: each span's tension \[N\] at the strains its reference-length searches try first
+    /// (0, a tiny strain, the first upper strain), this step.
+    bracket_n: Vec<[f64; 3]>,
     /// Last step: tension of each span [N].
     tension_n: Vec<f64>,
     /// Last step: strain of each span [-] (negative = slack).
