@@ -1,7 +1,8 @@
 //! The wind grid's geometry held between refreshes (issue 22, acceptance 5): tolerance 0 is
 //! `grid_load` bit for bit at every step of a moving configuration; with a tolerance, a held geometry
 //! applies this step's pressure and carries its centre of pressure with the ellipsoid, and a shift
-//! past the tolerance refreshes it.
+//! past the tolerance refreshes it; at 1 mm the default run keeps acceptance 4's C.G. and belt bounds
+//! against the every-step wind.
 
 use egress::forces::ellipsoid::{ContactPlane, PosedEllipsoid};
 use egress::forces::wind::{grid_geometry, grid_load, WindLoad};
@@ -130,4 +131,29 @@ fn a_held_geometry_applies_this_steps_pressure_and_a_shift_past_the_tolerance_re
     let p5 = UnitQuaternion::from_scaled_axis(Vector3::new(0.0, 0.0, 0.1)) * (p * 2.0);
     let turned_wind = held_grid_load(&mut held, tol, &e4, &cg4, &open_sky, &p5, &[b4]);
     assert_eq!(bits(&turned_wind), bits(&grid_load(&e4, &cg4, &open_sky, &p5, &[b4])));
+}
+
+#[test]
+fn a_1_mm_tolerance_keeps_the_default_runs_cg_path_within_its_bound_and_the_belts_within_5_percent() {
+    // issue 22, acceptance 4's bounds, against the every-step wind at the same step (measured:
+    // C.G. path 0.035 % of its 69 mm excursion, belt peaks 0.04 %; validation/benchmarks.md)
+    use egress::outputs::simulate::simulate;
+    use egress::spec::scenario::ScenarioSpec;
+    let exact_spec = ScenarioSpec::default_for("gebod-50m", "aces2");
+    let mut held_spec = exact_spec.clone();
+    held_spec.set("wind_refresh_m=0.001").unwrap();
+    let (exact, held) = (simulate(&exact_spec, "exact").unwrap(), simulate(&held_spec, "held").unwrap());
+    let (a, b) = (&exact.record, &held.record);
+    assert_eq!(a.time_s, b.time_s);
+    let excursion = a.cg_m.iter().map(|c| (c - a.cg_m[0]).norm()).fold(0.0, f64::max);
+    let deviation = a.cg_m.iter().zip(&b.cg_m).map(|(x, y)| (x - y).norm()).fold(0.0, f64::max);
+    assert!(excursion > 0.03, "the C.G. moves: {excursion} m");
+    assert!(deviation > 0.0, "the held geometry was used");
+    assert!(deviation <= 0.005 * excursion, "C.G. path off by {deviation} m of {excursion} m");
+    for (ta, tb) in a.belt_tension_n.iter().zip(&b.belt_tension_n) {
+        let (pa, pb) =
+            (ta.iter().fold(0.0, |m: f64, t| m.max(*t)), tb.iter().fold(0.0, |m: f64, t| m.max(*t)));
+        assert!(pa > 100.0, "the belt is loaded: {pa} N");
+        assert!((pb - pa).abs() <= 0.05 * pa, "belt peak {pb} N vs {pa} N");
+    }
 }
