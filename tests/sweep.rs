@@ -25,7 +25,7 @@ fn egress(args: &[&str]) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
-/// A small sweep: 2 belt slacks (2 settles) x 3 pulse scales (pulse only), 30 ms of pulse.
+/// A small sweep: 2 cushion scales (2 settles) x 3 pulse scales (pulse only), 30 ms of pulse.
 fn sweep(out: &Path, extra: &[&str]) -> String {
     let o = out.to_str().unwrap();
     let mut args = vec![
@@ -33,7 +33,7 @@ fn sweep(out: &Path, extra: &[&str]) -> String {
         "--duration",
         "0.03",
         "--vary",
-        "belt_slack_in=0,0.5",
+        "cushion_scale=1,0.8",
         "--vary",
         "pulse_scale=0.9,1,1.1",
         "--out",
@@ -59,7 +59,7 @@ fn shards_merged_resumed_and_threaded_give_the_bytes_of_one_run() {
     assert_eq!(rows.len(), 6, "{text}");
     assert!(rows.iter().all(|r| r.contains(",ok,at_rest,")), "{text}");
     // the inputs are in the rows, in design order (first factor slowest)
-    assert!(rows[0].starts_with("r0001,0,0.9,") && rows[5].starts_with("r0006,0.5,1.1,"), "{text}");
+    assert!(rows[0].starts_with("r0001,1,0.9,") && rows[5].starts_with("r0006,0.8,1.1,"), "{text}");
     // the pulse scale moves the results: a larger pulse compresses the C.G. more
     let col = |r: &str, name: &str| -> f64 {
         let header = text.lines().find(|l| l.starts_with("id,")).unwrap();
@@ -208,16 +208,28 @@ fn settle_key_ignores_pulse_only_keys_and_sees_pre_pulse_ones() {
         settle_key(&sc, s.settle_max_s)
     };
     let base = key(&[]);
-    for pulse_only in
-        ["pulse_scale=1.2", "duration_s=0.2", "wind=false", "seat_rotation=false", "contact_point=deepest"]
-    {
+    // the `ejection` posture settles with the harness off and fits it afterwards: the belt slack
+    // does not enter its settle
+    for pulse_only in [
+        "pulse_scale=1.2",
+        "duration_s=0.2",
+        "wind=false",
+        "seat_rotation=false",
+        "contact_point=deepest",
+        "belt_slack_in=1",
+    ] {
         assert_eq!(key(&[pulse_only]), base, "{pulse_only} re-settles");
     }
-    for pre in
-        ["cushion_scale=0.8", "belt_slack_in=1", "dt_s=5e-5", "settle_damping_per_s=6", "pitch.H_deg=5"]
-    {
+    for pre in ["cushion_scale=0.8", "dt_s=5e-5", "settle_damping_per_s=6", "pitch.H_deg=5", "posture=deck"] {
         assert_ne!(key(&[pre]), base, "{pre} shares the settle");
     }
+    // in the `deck` posture the harness settles with the occupant
+    let deck = key(&["posture=deck"]);
+    assert_ne!(
+        key(&["posture=deck", "belt_slack_in=1"]),
+        deck,
+        "belt slack shares the deck posture's settle"
+    );
 }
 
 #[test]

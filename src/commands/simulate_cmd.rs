@@ -19,7 +19,7 @@ use crate::{Error, Result};
 fn after_help() -> String {
     format!(
         "{}{}",
-        "Examples:\n  egress simulate\n  egress simulate --occupant atb-95m --seat tower --tower 15.5,45.5,0.170,0.169 --fit bilinear\n  egress simulate --set belt_slack_in=1.0 --set cushion_scale=0.5 --out out/whatif\n  egress simulate --scenario examples/scenario.ron\n  egress simulate --atb validation/atb/decks/ejection.lin --out out/ejection\n  egress simulate --set pitch.H_deg=10 --set joint_neutral=posture --out out/head-back\n\n",
+        "Examples:\n  egress simulate\n  egress simulate --occupant atb-95m --seat tower --tower 15.5,45.5,0.170,0.169 --fit bilinear\n  egress simulate --set belt_slack_in=1.0 --set cushion_scale=0.5 --out out/whatif\n  egress simulate --scenario examples/scenario.ron\n  egress simulate --atb validation/atb/decks/ejection.lin --out out/ejection\n  egress simulate --set posture.head_gap_in=2 --out out/head-forward\n  egress simulate --posture deck --occupant atb-95m\n\n",
         crate::spec::keys::help_text()
     )
 }
