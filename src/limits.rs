@@ -47,6 +47,20 @@ pub const MAX_SEGMENT_MASS_KG: f64 = 1000.0;
 /// occupant can touch.
 pub const MAX_SEMI_AXIS_M: f64 = 10.0;
 
+/// Largest principal moment of inertia of a segment \[kg m^2\]: 1e5, the heaviest segment
+/// ([`MAX_SEGMENT_MASS_KG`]) at the largest semi-axis ([`MAX_SEMI_AXIS_M`]) from its C.G. (`m a^2`; a
+/// solid ellipsoid has at most 2/5 of it). A human segment's is under 1 kg m^2.
+pub const MAX_SEGMENT_MOMENT_KG_M2: f64 = MAX_SEGMENT_MASS_KG * MAX_SEMI_AXIS_M * MAX_SEMI_AXIS_M;
+
+/// Largest distance of a joint or an ellipsoid centre from its segment's C.G. \[m\]: 10, the
+/// largest semi-axis ([`MAX_SEMI_AXIS_M`]): a joint farther off is on no part of that segment.
+pub const MAX_SEGMENT_OFFSET_M: f64 = MAX_SEMI_AXIS_M;
+
+/// Largest coordinate of a seat, aircraft or ground plane's points \[m\]: 1000. A cockpit is a few
+/// metres across and an ATB ground plane lies below the aircraft, within an ejection's altitude
+/// reach of a few hundred metres; past 1e150 the plane's normal overflows.
+pub const MAX_PLANE_POINT_M: f64 = 1000.0;
+
 /// Largest seat acceleration \[g\] in a pulse (a pulse CSV, a seat table, a tower or parametric
 /// pulse, after `pulse_scale`): 500 g. Ejection catapults peak near 20 g, the harshest crash-sled
 /// pulses with an occupant near 100 g, so 500 g leaves room for unfiltered spikes of a measured

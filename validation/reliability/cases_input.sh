@@ -42,12 +42,13 @@ body = text[i:j - 1].rstrip()
 body += "" if body.endswith(",") else ","
 open("segments105.ron", "w").write(text[:i] + body * 7 + text[j - 1:])
 PY
-# a sweep of two runs, one of which fails (its fit cannot bottom), as two shards
-"$EG" sweep --vary pulse_scale=0.5,1 "${QUICKRUN[@]}" --shard 1/2 --out sh1 > /dev/null 2>&1
-"$EG" sweep --vary pulse_scale=0.5,1 "${QUICKRUN[@]}" --shard 2/2 --out sh2 > /dev/null 2>&1
+# a sweep of two runs, one of which fails (the Hybrid III in its file's own posture does not come
+# to rest), as two shards
+"$EG" sweep --occupant hybrid3-50m --vary posture=ejection,deck --duration 0.02 --shard 1/2 --out sh1 > /dev/null 2>&1
+"$EG" sweep --occupant hybrid3-50m --vary posture=ejection,deck --duration 0.02 --shard 2/2 --out sh2 > /dev/null 2>&1
 [[ -f sh1/summary.csv && -f sh2/summary.csv ]] || { echo "fixture shards: no summary.csv" >&2; exit 1; }
-# shard 2's row of run r0002 given run r0001's value of pulse_scale
-mkdir -p sh2bad && sed 's/^r0002,1,/r0002,0.5,/' sh2/summary.csv > sh2bad/summary.csv
+# shard 2's row of run r0002 given run r0001's value of posture
+mkdir -p sh2bad && sed 's/^r0002,deck,/r0002,ejection,/' sh2/summary.csv > sh2bad/summary.csv
 grep -q '^r0002,0.5,' sh2bad/summary.csv || { echo "fixture sh2bad: row not edited" >&2; exit 1; }
 
 # ---------------------------------------------------------------- 1. bounds before allocation
@@ -63,6 +64,12 @@ t "dri --tower with a 1e5 g peak" 2 "peak_g.*MAX_SEAT_ACCEL_G" -- "$EG" dri --to
 t "simulate --set pulse_scale=1000 (ACES II pulse past 500 g)" 2 "pulse_scale.*factor 1000.*MAX_SEAT_ACCEL_G" --absent i1 -- "$EG" simulate --set pulse_scale=1000 "${QUICKRUN[@]}" --out i1
 t "simulate: a segment of 1e300 lb" 2 "mass1e300.ron.*segments\[0\].weight_lb.*1e300 lb.*MAX_SEGMENT_MASS_KG" --absent i1 -- "$EG" simulate --occupant mass1e300.ron "${QUICKRUN[@]}" --out i1
 t "simulate: an ellipsoid semi-axis of 1000 in" 2 "axis_huge.ron.*semi_axes_in.*1000 in.*MAX_SEMI_AXIS_M" --absent i1 -- "$EG" simulate --occupant axis_huge.ron "${QUICKRUN[@]}" --out i1
+sed 's/location_in_parent_in: (-1.45, 0.0, -2.24)/location_in_parent_in: (-1.45, 0.0, -2e300)/' "$ROOT/occupants/gebod-50m.ron" > farjoint.ron
+sed 's/principal_moments_lb_in_s2: (0.9202, 0.8451, 1.0672)/principal_moments_lb_in_s2: (0.9202e300, 0.8451e300, 1.0672e300)/' "$ROOT/occupants/gebod-50m.ron" > hugemoments.ron
+sed 's/(id: 2, name: "BACK PANEL.  13 DEGR", owner: Seat, points_in: ((0.0, 9.0, -40.0)/(id: 2, name: "BACK PANEL.  13 DEGR", owner: Seat, points_in: ((0.0, 9.0, -4e300)/' "$ROOT/seats/tower.ron" > farplane.ron
+t "simulate: a joint 2e300 in from its segment (before: a posture error with a 1e300 mm gap)" 2 "farjoint.ron.*joints\[0\].location_in_parent_in.*-2e300 in.*MAX_SEGMENT_OFFSET_M" --absent i1 -- "$EG" simulate --occupant farjoint.ron "${QUICKRUN[@]}" --out i1
+t "simulate: principal moments of 1e300 lb in s^2 (before: diverged in the settle, exit 1)" 2 "hugemoments.ron.*principal_moments_lb_in_s2.*lb in s\^2.*MAX_SEGMENT_MOMENT_KG_M2" --absent i1 -- "$EG" simulate --occupant hugemoments.ron "${QUICKRUN[@]}" --out i1
+t "simulate: a plane point 4e300 in away (before: called collinear)" 2 "farplane.ron.*planes\[1\].points_in\[0\].*-4e300.*MAX_PLANE_POINT_M" --absent i1 -- "$EG" simulate --seat farplane.ron "${QUICKRUN[@]}" --out i1
 t "simulate: an occupant of 105 segments" 2 "segments105.ron.*segments.*105 segments; at most 100 .limits::MAX_SEGMENTS" --absent i1 -- "$EG" simulate --occupant segments105.ron "${QUICKRUN[@]}" --out i1
 t "simulate --set belt_slack_in=1e308" 2 "belt_slack_in.*1e308 in.*MAX_BELT_SLACK_M" --absent i1 -- "$EG" simulate --set belt_slack_in=1e308 --out i1
 t "simulate --set belt_slack_m=5" 2 "belt_slack_m.*5 m.*MAX_BELT_SLACK_M" --absent i1 -- "$EG" simulate --set belt_slack_m=5 --out i1
@@ -111,7 +118,7 @@ t "loop --out at an existing file (before the loop)" 2 "afile: exists and is not
 
 # ---------------------------------------------------------------- 6. sweeps and merge
 section "issue 23: merge checks rows against their ids and exits 1 when runs failed; a failed sweep leaves no summary.csv"
-t "merge: a row whose values are another run's" 2 "sh2bad/summary.csv:[0-9]+: run r0002 has .pulse_scale. = .0.5.*gives that run .1." --absent i6 -- "$EG" merge sh1 sh2bad --out i6
+t "merge: a row whose values are another run's" 2 "sh2bad/summary.csv:[0-9]+: run r0002 has .posture. = .ejection.*gives that run .deck." --absent i6 -- "$EG" merge sh1 sh2bad --out i6
 t "merge: shards with a failed run exit 1, saying how many" 1 "1 of 2 runs failed" -- "$EG" merge sh1 sh2 --out i6
 [[ -f i6/summary.csv ]] && [[ "$(grep -c '^r000' i6/summary.csv)" == 2 ]]; ok $? "merge with a failed run still writes the whole summary.csv"
 # a file-size limit stands in for a full disk (no root needed): summary.png cannot be written

@@ -125,7 +125,8 @@ t "lumped --tower ... --dt 1e-15" 2 "duration.*at most" --absent x.csv -- "$EG" 
 
 # ---------------------------------------------------------------- 2. no silent nonsense
 section "no exit 0 on bad input or with nonsense output"
-t "simulate: occupant 10 m above the pan (settle never rests)" 1 "settle did not reach rest" --absent o2 -- "$EG" simulate --occupant high.ron --out o2
+t "simulate: occupant 10 m above the pan in its own posture (settle never rests)" 1 "settle did not reach rest" --absent o2 -- "$EG" simulate --occupant high.ron --posture deck --out o2
+t "simulate: the same occupant seated by the ejection posture comes to rest" 0 "at rest after" -- "$EG" simulate --occupant high.ron --duration 0.002 --out o2s
 t "simulate --pulse that starts after the run ends" 2 "late.csv.*after the run ends" --absent o2 -- "$EG" simulate --pulse late.csv --no-settle --duration 0.05 --out o2
 t "synth --scale NaN" 2 "scale" --absent o2 -- "$EG" synth --scale NaN --tests 1 --out o2
 t "synth --scale -1" 2 "scale" --absent o2 -- "$EG" synth --scale=-1 --tests 1 --out o2

@@ -60,6 +60,18 @@ impl Picked<V3> {
     pub(super) fn component_as_written(&self, i: usize) -> String {
         crate::units::as_written(&self.field, self.written[i])
     }
+
+    /// An error naming the field (in `ctx`'s file) when a component's magnitude exceeds `max` (SI),
+    /// quoting the value as written and the `limits` constant `bound` with its reason `why`.
+    pub(super) fn within(&self, ctx: &Ctx, max: f64, unit: &str, bound: &str, why: &str) -> Result<()> {
+        match (0..3).find(|&i| !(self.si[i].abs() <= max)) {
+            Some(i) => Err(ctx.err(
+                &self.field,
+                format!("{} is beyond {max} {unit} (limits::{bound}): {why}", self.component_as_written(i)),
+            )),
+            None => Ok(()),
+        }
+    }
 }
 
 /// Validation context: the file name and helpers that build errors for it.

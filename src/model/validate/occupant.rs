@@ -187,6 +187,15 @@ pub(super) fn joint(
         INCH,
         ("location_in_child_m", j.location_in_child_m),
     )?;
+    for l in [&lp, &lc] {
+        l.within(
+            ctx,
+            crate::limits::MAX_SEGMENT_OFFSET_M,
+            "m",
+            "MAX_SEGMENT_OFFSET_M",
+            "a joint that far from a segment's C.G. is on no part of it",
+        )?;
+    }
     let fp =
         ctx.rotation(&format!("{path}parent_frame_yaw_pitch_roll_deg"), j.parent_frame_yaw_pitch_roll_deg)?;
     let fc =

@@ -4,7 +4,7 @@
 use nalgebra::{Matrix3, Rotation3};
 
 use super::ctx::{vec3, Ctx};
-use crate::limits::{MAX_SEGMENT_MASS_KG, MAX_SEMI_AXIS_M};
+use crate::limits::{MAX_SEGMENT_MASS_KG, MAX_SEGMENT_MOMENT_KG_M2, MAX_SEGMENT_OFFSET_M, MAX_SEMI_AXIS_M};
 use crate::model::body::{Ellipsoid, Segment};
 use crate::spec::occupant::{EllipsoidSpec, SegmentSpec};
 use crate::units::{INCH, LBF_IN, LB_MASS};
@@ -42,6 +42,13 @@ pub(super) fn ellipsoid(
         ));
     }
     let centre = ctx.pick(path, ("centre_in", e.centre_in), INCH, ("centre_m", e.centre_m))?;
+    centre.within(
+        ctx,
+        MAX_SEGMENT_OFFSET_M,
+        "m",
+        "MAX_SEGMENT_OFFSET_M",
+        "no ellipsoid of a segment lies that far from its C.G.",
+    )?;
     Ok(Ellipsoid { semi_axes_m: vec3(axes.si), centre_m: vec3(centre.si), orientation })
 }
 
@@ -67,6 +74,13 @@ pub(super) fn segment(ctx: &Ctx, path: &str, s: &SegmentSpec) -> Result<Segment>
         ("principal_moments_kg_m2", s.principal_moments_kg_m2),
     )?;
     let i = moments.si;
+    moments.within(
+        ctx,
+        MAX_SEGMENT_MOMENT_KG_M2,
+        "kg m^2",
+        "MAX_SEGMENT_MOMENT_KG_M2",
+        "no segment of a person or a seat is that hard to turn",
+    )?;
     if let Some(k) = (0..3).find(|&k| i[k] <= 0.0) {
         return Err(ctx.err(
             &moments.field,
