@@ -49,7 +49,7 @@ PY
 [[ -f sh1/summary.csv && -f sh2/summary.csv ]] || { echo "fixture shards: no summary.csv" >&2; exit 1; }
 # shard 2's row of run r0002 given run r0001's value of posture
 mkdir -p sh2bad && sed 's/^r0002,deck,/r0002,ejection,/' sh2/summary.csv > sh2bad/summary.csv
-grep -q '^r0002,0.5,' sh2bad/summary.csv || { echo "fixture sh2bad: row not edited" >&2; exit 1; }
+grep -q '^r0002,ejection,' sh2bad/summary.csv || { echo "fixture sh2bad: row not edited" >&2; exit 1; }
 
 # ---------------------------------------------------------------- 1. bounds before allocation
 section "issue 23: every size and span bounded before allocation (exit 2 naming the file and the bound)"
