@@ -166,3 +166,40 @@ fn unreachable_and_unsettled_postures_are_refused() {
     assert_eq!(rc, Some(2), "{e}");
     assert!(e.contains("posture_back_gap_m") && e.contains("deck"), "{e}");
 }
+
+/// Build item 2: the harness is fitted to the seated occupant. Oracle: the belt law at t = 0. With the
+/// seat's zero slack a fitted belt carries nothing at rest; with a 200 N pretension (its slack from the
+/// belt law at the positioned length) it carries 200 N within 2 % (the settled length differs from the
+/// positioned one by the cushion's give). The notes say what each belt was fitted to.
+#[test]
+fn the_harness_is_fitted_to_the_seated_body() {
+    let dir = tmp("belts");
+    for (extra, want_n) in [(None, 0.0), (Some("belt_pretension_n=200"), 200.0)] {
+        let out = dir.join(format!("run-{want_n}"));
+        let mut cmd = egress();
+        cmd.args(["simulate", "--duration", "0.002", "--out"]).arg(&out);
+        if let Some(kv) = extra {
+            cmd.args(["--set", kv]);
+        }
+        let o = cmd.output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let s: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+        let belts = s["start"]["belts"].as_array().unwrap();
+        assert_eq!(belts.len(), 3);
+        for b in belts {
+            let n = b["n"].as_f64().unwrap();
+            println!("{} at t = 0: {n:.1} N (want {want_n})", b["name"]);
+            assert!(
+                (n - want_n).abs() <= 0.02 * want_n + 1e-6,
+                "{}: {n} N at t = 0, want {want_n}",
+                b["name"]
+            );
+            let fitted = s["notes"].as_array().unwrap().iter().any(|t| {
+                let t = t.as_str().unwrap();
+                t.contains(&format!("`{}` fitted to the seated occupant", b["name"].as_str().unwrap()))
+            });
+            assert!(fitted, "no fit note for {}", b["name"]);
+        }
+    }
+}

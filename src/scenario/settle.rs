@@ -282,6 +282,17 @@ impl Settled {
         out.assembly = Assembly::new(desc)
             .map_err(|e| Error::Numerical(format!("re-posing after the settle failed: {e}")))?;
         out.settings.settle_s = 0.0;
+        if pose.refit_belts {
+            for b in &out.assembly.desc().belts {
+                out.notes.push(format!(
+                    "harness belt `{}` fitted to the seated occupant: {:.1} mm through its {} points in the settled posture, slack {:+.1} mm (negative: pretension by length)",
+                    b.name,
+                    b.belt.reference_length() * 1e3,
+                    b.points.len(),
+                    b.belt.slack * 1e3
+                ));
+            }
+        }
         Ok(out)
     }
 }
