@@ -277,7 +277,7 @@ pub struct GridGeometry {
     /// Projected area of one cell [m^2]: `|u1| |u2| / 100`.
     pub cell_area: f64,
     /// Sum over the loaded cells of the windward point's offset from the body's C.G., without its
-    /// component along the wind (which has no moment) [m], world frame.
+    /// component along the wind (which has no moment) \[m\], world frame.
     pub arm: Vector3<f64>,
 }
 

@@ -10,7 +10,7 @@
 //!
 //! **The configuration and its shift.** The grid's cells depend on where the blockers, the wind
 //! plane and the wind direction are relative to the own ellipsoid, not on where the ellipsoid is.
-//! So each is kept in the own ellipsoid's axes at the refresh, and its **shift** [m] since then is:
+//! So each is kept in the own ellipsoid's axes at the refresh, and its **shift** \[m\] since then is:
 //! * each blocker: the move of its centre relative to the own ellipsoid's centre, in those axes,
 //!   plus its largest semi-axis times the angle it has turned relative to them;
 //! * the wind plane: the change of the own centre's height above it, plus the own largest semi-axis
@@ -157,7 +157,7 @@ impl HeldGrid {
 
 /// The grid method's wind load ([`crate::forces::wind::grid_load`], same arguments) with its
 /// geometry held in `held` between refreshes: refreshed when the configuration has shifted by more
-/// than `tolerance_m` [m] (`>= 0`; 0: every step, bit for bit `grid_load`) since the last refresh,
+/// than `tolerance_m` \[m\] (`>= 0`; 0: every step, bit for bit `grid_load`) since the last refresh,
 /// and whenever `held` is empty. The pressure `p` is applied every step.
 pub fn held_grid_load(
     held: &mut Option<HeldGrid>,
