@@ -346,10 +346,43 @@ fn check_friction(pts: &[Vector3<f64>], before: &[f64], after: &[f64], tensions:
         let tol = 1e-8 * tmax;
         assert!(a.abs() <= mu[j] * n + tol, "point {j}: |A| {a} > mu N {}", mu[j] * n);
         if y > 1e-12 {
-            assert!((a - mu[j] * n).abs() <= tol, "point {j} slipped forward: A {a} vs mu N {}", mu[j] * n);
+            assert!(
+                (a - mu[j] * n).abs() <= tol,
+                "point {j} slipped forward by {y:e} m: A {a} vs mu N {}",
+                mu[j] * n
+            );
         } else if y < -1e-12 {
             assert!((a + mu[j] * n).abs() <= tol, "point {j} slipped back: A {a} vs -mu N {}", -mu[j] * n);
         }
+    }
+}
+
+/// 12 points along x with bends (`offsets` on points 1-10), friction `mus` at points 1-10, a stretch
+/// `pull` of the last anchor, then a step back and a larger one; the friction conditions must hold
+/// after each step (`check_friction`), the solve converge and the belt's forces balance.
+fn friction_case(offsets: &[(f64, f64, f64)], mus: &[f64], pull: f64, slack: f64) {
+    let mut pts: Vec<Vector3<f64>> = (0..12).map(|i| v(i as f64 * 0.1, 0.0, 0.0)).collect();
+    for (i, o) in offsets.iter().enumerate() {
+        pts[i + 1] += v(o.0, o.1, o.2);
+    }
+    let mut mu = vec![0.0; 12];
+    let mut friction = vec![PointFriction::Locked; 12];
+    for i in 1..11 {
+        mu[i] = mus[i - 1];
+        friction[i] = PointFriction::Coulomb { mu: mu[i] };
+    }
+    let belt = BeltLaw::new(linear_law(), BeltLaw::span_lengths(&pts), slack, friction).unwrap();
+    let mut st = belt.initial_state();
+    let mut f = vec![Vector3::zeros(); 12];
+    for (step, d) in [pull, 0.3 * pull, pull * 1.5].iter().enumerate() {
+        let mut moved = pts.clone();
+        moved[11] += v(*d, 0.0, 0.0);
+        moved[1] += v(0.0, 0.0, -0.5 * d);
+        let before = st.reference_m().to_vec();
+        let t = belt.step(&mut st, &moved, &[0.0; 11], &mut f);
+        check_friction(&moved, &before, st.reference_m(), st.tension_n(), &mu);
+        assert_eq!(st.unconverged_steps(), 0, "step {step}");
+        assert!(f.iter().sum::<Vector3<f64>>().norm() <= 1e-9 * (1.0 + t.max));
     }
 }
 
@@ -362,31 +395,25 @@ proptest! {
         pull in 0.0f64..0.03,
         slack in -0.01f64..0.01,
     ) {
-        // 12 points along x with bends, a stretch of the last anchor, then a second step back.
-        let mut pts: Vec<Vector3<f64>> = (0..12).map(|i| v(i as f64 * 0.1, 0.0, 0.0)).collect();
-        for (i, o) in offsets.iter().enumerate() {
-            pts[i + 1] += v(o.0, o.1, o.2);
-        }
-        let mut mu = vec![0.0; 12];
-        let mut friction = vec![PointFriction::Locked; 12];
-        for i in 1..11 {
-            mu[i] = mus[i - 1];
-            friction[i] = PointFriction::Coulomb { mu: mu[i] };
-        }
-        let belt = BeltLaw::new(linear_law(), BeltLaw::span_lengths(&pts), slack, friction).unwrap();
-        let mut st = belt.initial_state();
-        let mut f = vec![Vector3::zeros(); 12];
-        for (step, d) in [pull, 0.3 * pull, pull * 1.5].iter().enumerate() {
-            let mut moved = pts.clone();
-            moved[11] += v(*d, 0.0, 0.0);
-            moved[1] += v(0.0, 0.0, -0.5 * d);
-            let before = st.reference_m().to_vec();
-            let t = belt.step(&mut st, &moved, &[0.0; 11], &mut f);
-            check_friction(&moved, &before, st.reference_m(), st.tension_n(), &mu);
-            prop_assert_eq!(st.unconverged_steps(), 0, "step {}", step);
-            prop_assert!(f.iter().sum::<Vector3<f64>>().norm() <= 1e-9 * (1.0 + t.max));
-        }
+        friction_case(&offsets, &mus, pull, slack);
     }
+}
+
+/// A known defect (found by the property test above in CI on 2026-12-25, present since before that
+/// day's changes, at fd9801d too): eight frictionless points in a straight line, then two with
+/// friction (0.68, 0.89) past two bends. After the first pull, 5.7 mm of belt material slips
+/// forward across point 10 while its tension difference sits at -0.965 mu N (near slipping back):
+/// the friction balance's solution there is not Coulomb's. Run with `--ignored`; fix it in the belt
+/// solver (`forces/belt/balance.rs`), then drop the `ignore`.
+#[test]
+#[ignore = "known defect of the belt friction balance: a frictionless run before frictional points"]
+fn known_defect_frictionless_run_before_frictional_points() {
+    let mut offsets = vec![(0.0, 0.0, 0.0); 8];
+    offsets.push((0.04571914199408704, -0.041406173325444544, -0.03211699171082064));
+    offsets.push((-0.01853121716510616, 0.04083845131191562, -0.07626143468127573));
+    let mut mus = vec![0.0; 8];
+    mus.extend([0.6794440835499642, 0.8937948719902279]);
+    friction_case(&offsets, &mus, 0.02367730690735026, 0.0);
 }
 
 // ---------------------------------------------------------------------------------------------

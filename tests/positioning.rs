@@ -203,3 +203,31 @@ fn the_harness_is_fitted_to_the_seated_body() {
         }
     }
 }
+
+/// Build item 5: the summary reports the seated state: each plane contact's penetration at rest. In
+/// the seated default the pelvis sits in the cushion and the head in the head pad, each by less than
+/// the seated-penetration bound (25 mm, `limits::MAX_SEATED_PENETRATION_M`), and the sum of the
+/// penetrated contacts' forces carries the weight (the statics oracle of `start`).
+#[test]
+fn the_summary_reports_each_contacts_penetration_at_rest() {
+    let out = tmp("depths").join("run");
+    let o = egress().args(["simulate", "--duration", "0.002", "--out"]).arg(&out).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let depths = s["start"]["plane_depths"].as_array().unwrap();
+    let depth = |plane: &str, body: &str| {
+        depths
+            .iter()
+            .find(|d| d["plane"].as_str().unwrap().contains(plane) && d["body"] == body)
+            .map(|d| d["depth_m"].as_f64().unwrap())
+    };
+    for (plane, body) in [("1 SEAT.", "LT"), ("HEAD PAD", "H")] {
+        let d = depth(plane, body).unwrap_or_else(|| panic!("{body} not in {plane}: {depths:?}"));
+        println!("{body} in {plane}: {:.2} mm", d * 1e3);
+        assert!(d > 0.0 && d < 0.025, "{body} {d} m into {plane}");
+    }
+    let planes: f64 = s["start"]["planes"].as_array().unwrap().iter().map(|p| p["n"].as_f64().unwrap()).sum();
+    let w = s["start"]["weight_n"].as_f64().unwrap();
+    assert!(planes > 0.9 * w, "the planes carry {planes} N of {w} N");
+}

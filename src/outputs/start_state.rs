@@ -47,21 +47,33 @@ pub struct StartState {
     pub spine: Vec<NamedLoad>,
     /// Each segment-segment contact that starts interpenetrated: the pair (`A/B`) and its depth \[m\].
     pub overlaps: Vec<Overlap>,
+    /// Each plane contact pressed into its plane at t = 0, with its depth.
+    pub plane_depths: Vec<PlaneDepth>,
     /// Clearance between the head-pad planes and the segments in contact with them at t = 0 \[m\]
     /// (the smallest; negative: pressed in); `None` when the seat has no head pad or no such segment
     /// faces the pad's parallelogram (a head below the pad's lower edge).
     pub head_pad_gap_m: Option<f64>,
 }
 
-/// The smallest clearance at t = 0 of the plane contacts of `desc` on the seat planes `planes`
-/// (indices into `desc.seat.planes`) \[m\]: the distance from each ellipsoid to the plane along its
-/// normal, negative when it is pressed in, for the ellipsoids whose nearest point faces the plane's
-/// parallelogram; `None` when there is none.
-pub fn clearance_m(desc: &AssemblyDesc, planes: &[usize]) -> Option<f64> {
+/// A plane contact's penetration at t = 0.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlaneDepth {
+    /// The seat plane.
+    pub plane: String,
+    /// The body whose ellipsoid it is.
+    pub body: String,
+    /// Penetration of the ellipsoid into the plane along its normal \[m\], > 0 (its nearest point
+    /// facing the plane's parallelogram).
+    pub depth_m: f64,
+}
+
+/// The clearance at t = 0 of each plane contact of `desc` whose ellipsoid's nearest point faces the
+/// plane's parallelogram: (plane index, contact) and the clearance \[m\] (negative: pressed in).
+fn clearances(desc: &AssemblyDesc) -> Vec<(usize, &crate::model::assembly::desc::PlaneContactDesc, f64)> {
     desc.plane_contacts
         .iter()
         .filter_map(|c| {
-            let k = desc.seat.planes.iter().position(|p| p.name == c.plane).filter(|k| planes.contains(k))?;
+            let k = desc.seat.planes.iter().position(|p| p.name == c.plane)?;
             let b = desc.bodies.iter().find(|b| b.name == c.body)?;
             let e = b.ellipsoids.get(c.ellipsoid)?;
             let p = &desc.seat.planes[k].plane;
@@ -72,9 +84,26 @@ pub fn clearance_m(desc: &AssemblyDesc, planes: &[usize]) -> Option<f64> {
             let centre = b.position + b.orientation * e.centre;
             // the ellipsoid's point nearest the plane must face the plane's parallelogram
             let nearest = centre - r * e.semi_axes.component_mul(&e.semi_axes).component_mul(&nl) / support;
-            p.contains_projection(&nearest).then(|| n.dot(&(centre - p.point)) - support)
+            p.contains_projection(&nearest).then(|| (k, c, n.dot(&(centre - p.point)) - support))
         })
-        .reduce(f64::min)
+        .collect()
+}
+
+/// Every plane contact of `desc` pressed into its plane at t = 0, with its depth.
+pub fn plane_depths(desc: &AssemblyDesc) -> Vec<PlaneDepth> {
+    clearances(desc)
+        .into_iter()
+        .filter(|(_, _, d)| *d < 0.0)
+        .map(|(_, c, d)| PlaneDepth { plane: c.plane.clone(), body: c.body.clone(), depth_m: -d })
+        .collect()
+}
+
+/// The smallest clearance at t = 0 of the plane contacts of `desc` on the seat planes `planes`
+/// (indices into `desc.seat.planes`) \[m\]: the distance from each ellipsoid to the plane along its
+/// normal, negative when it is pressed in, for the ellipsoids whose nearest point faces the plane's
+/// parallelogram; `None` when there is none.
+pub fn clearance_m(desc: &AssemblyDesc, planes: &[usize]) -> Option<f64> {
+    clearances(desc).into_iter().filter(|(k, _, _)| planes.contains(k)).map(|(_, _, d)| d).reduce(f64::min)
 }
 
 /// A segment-segment contact's interpenetration at t = 0.
@@ -141,6 +170,7 @@ impl StartState {
             ],
             overlaps: overlaps(desc),
             head_pad_gap_m: clearance_m(desc, head_pads),
+            plane_depths: plane_depths(desc),
         }
     }
 
@@ -186,6 +216,7 @@ mod tests {
             spine: vec![load("lumbar (P)", lumbar_n), load("upper neck (HP)", -40.0)],
             overlaps: vec![Overlap { pair: "RUL/LUL".into(), depth_m: 0.004 }],
             head_pad_gap_m: None,
+            plane_depths: vec![],
         }
     }
 
