@@ -9,7 +9,6 @@ use std::path::Path;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 use plotters::prelude::*;
 
-use crate::model::assembly::desc::BeltPointDesc;
 use crate::model::role::plane_roles;
 use crate::scenario::build::Scenario;
 use crate::spec::choice::PlaneRole;
@@ -43,20 +42,11 @@ pub fn picture(sc: &Scenario) -> SeatPicture {
             })
         })
         .collect();
-    let body = |name: &str| d.bodies.iter().find(|b| b.name == name);
     let belts = d
         .belts
         .iter()
         .map(|b| {
-            let pts = b
-                .points
-                .iter()
-                .filter_map(|p| match p {
-                    BeltPointDesc::Seat(a) => d.seat.anchors.iter().find(|x| &x.name == a).map(|x| x.point),
-                    BeltPointDesc::Body(s, x) => body(s).map(|b| b.position + b.orientation * x),
-                })
-                .map(|v| v / INCH)
-                .collect();
+            let pts = b.points.iter().filter_map(|p| d.belt_point_m(p)).map(|v| v / INCH).collect();
             (b.name.clone(), pts)
         })
         .collect();

@@ -74,17 +74,12 @@ fn clearances(desc: &AssemblyDesc) -> Vec<(usize, &crate::model::assembly::desc:
         .iter()
         .filter_map(|c| {
             let k = desc.seat.planes.iter().position(|p| p.name == c.plane)?;
-            let b = desc.bodies.iter().find(|b| b.name == c.body)?;
-            let e = b.ellipsoids.get(c.ellipsoid)?;
+            let e = posed(desc, &c.body, c.ellipsoid)?;
             let p = &desc.seat.planes[k].plane;
             let n = p.normal.into_inner();
-            let r = b.orientation * e.rotation;
-            let nl = r.inverse() * n;
-            let support = e.semi_axes.component_mul(&nl).norm();
-            let centre = b.position + b.orientation * e.centre;
             // the ellipsoid's point nearest the plane must face the plane's parallelogram
-            let nearest = centre - r * e.semi_axes.component_mul(&e.semi_axes).component_mul(&nl) / support;
-            p.contains_projection(&nearest).then(|| (k, c, n.dot(&(centre - p.point)) - support))
+            p.contains_projection(&e.support(&-n))
+                .then(|| (k, c, n.dot(&(e.centre - p.point)) - e.extent(&n)))
         })
         .collect()
 }
@@ -115,21 +110,23 @@ pub struct Overlap {
     pub depth_m: f64,
 }
 
+/// Ellipsoid `k` of body `body` of `desc` in its initial posture, engine frame.
+fn posed(desc: &AssemblyDesc, body: &str, k: usize) -> Option<PosedEllipsoid> {
+    desc.bodies.iter().find(|b| b.name == body).and_then(|b| {
+        b.ellipsoids.get(k).map(|e| PosedEllipsoid {
+            centre: b.position + b.orientation * e.centre,
+            rotation: b.orientation * e.rotation,
+            semi_axes: e.semi_axes,
+        })
+    })
+}
+
 /// The segment-segment contacts of `desc` that interpenetrate in its initial posture.
 pub fn overlaps(desc: &AssemblyDesc) -> Vec<Overlap> {
-    let posed = |body: &str, k: usize| {
-        desc.bodies.iter().find(|b| b.name == body).and_then(|b| {
-            b.ellipsoids.get(k).map(|e| PosedEllipsoid {
-                centre: b.position + b.orientation * e.centre,
-                rotation: b.orientation * e.rotation,
-                semi_axes: e.semi_axes,
-            })
-        })
-    };
     desc.ellipsoid_contacts
         .iter()
         .filter_map(|c| {
-            let (a, b) = (posed(&c.body_a, c.ellipsoid_a)?, posed(&c.body_b, c.ellipsoid_b)?);
+            let (a, b) = (posed(desc, &c.body_a, c.ellipsoid_a)?, posed(desc, &c.body_b, c.ellipsoid_b)?);
             let pen = ellipsoid_ellipsoid(&a, &b)?;
             (pen.depth > 0.0)
                 .then(|| Overlap { pair: format!("{}/{}", c.body_a, c.body_b), depth_m: pen.depth })

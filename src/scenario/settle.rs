@@ -232,20 +232,10 @@ impl SettledPose {
 /// on their ellipsoids as the seat file routes them), its reference lengths from them and the seat's
 /// slack or pretension ([`BeltLaw::refitted`](crate::forces::belt::BeltLaw::refitted)).
 fn fit_belts(desc: &mut AssemblyDesc) -> Result<()> {
-    use crate::model::assembly::desc::Attachment;
     let mut fitted = Vec::with_capacity(desc.belts.len());
     for b in &desc.belts {
-        let xs = b
-            .points
-            .iter()
-            .map(|p| match p {
-                Attachment::Seat(name) => desc.seat.anchors.iter().find(|a| &a.name == name).map(|a| a.point),
-                Attachment::Body(body, x) => {
-                    desc.bodies.iter().find(|d| &d.name == body).map(|d| d.position + d.orientation * x)
-                }
-            })
-            .collect::<Option<Vec<_>>>()
-            .ok_or_else(|| {
+        let xs =
+            b.points.iter().map(|p| desc.belt_point_m(p)).collect::<Option<Vec<_>>>().ok_or_else(|| {
                 Error::Numerical(format!("belt {}: a point's seat anchor or body is missing", b.name))
             })?;
         let spans = crate::forces::belt::BeltLaw::span_lengths(&xs);

@@ -229,6 +229,19 @@ pub struct AssemblyDesc {
     pub hold_joints: bool,
 }
 
+impl AssemblyDesc {
+    /// Where belt point `p` lies in the initial posture, engine frame \[m\] (`None`: its seat anchor
+    /// or body is not in this description).
+    pub fn belt_point_m(&self, p: &BeltPointDesc) -> Option<Vector3<f64>> {
+        match p {
+            Attachment::Seat(name) => self.seat.anchors.iter().find(|a| &a.name == name).map(|a| a.point),
+            Attachment::Body(body, x) => {
+                self.bodies.iter().find(|b| &b.name == body).map(|b| b.position + b.orientation * x)
+            }
+        }
+    }
+}
+
 /// An ellipsoid that shades a wind allocation: one fixed in the seat, in the seat frame (its `centre`
 /// from the seat-frame origin), or a body's contact ellipsoid by body name and index into its
 /// `ellipsoids`.

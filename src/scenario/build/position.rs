@@ -24,7 +24,7 @@
 
 use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 
-use crate::forces::ellipsoid::{ellipsoid_ellipsoid, PosedEllipsoid};
+use crate::forces::ellipsoid::{ellipsoid_ellipsoid, ContactPlane, PosedEllipsoid};
 use crate::model::body::{Occupant, Posture, Seat};
 use crate::model::role::{in_seat_frame, plane_roles};
 use crate::spec::choice::PlaneRole;
@@ -58,14 +58,20 @@ fn faces(seat: &Seat, role: PlaneRole, segment: &str) -> Vec<Face> {
         .collect()
 }
 
+/// Segment `i`'s own ellipsoid in `posture` (`pos`: the segment C.G.s of `posture`), seat frame.
+fn posed(occ: &Occupant, posture: &Posture, pos: &[Vector3<f64>], i: usize) -> PosedEllipsoid {
+    let e = &occ.segments[i].ellipsoid;
+    PosedEllipsoid {
+        centre: pos[i] + posture.orientations[i] * e.centre_m,
+        rotation: UnitQuaternion::from_rotation_matrix(&(posture.orientations[i] * e.orientation)),
+        semi_axes: e.semi_axes_m,
+    }
+}
+
 /// Clearance of segment `i`'s own ellipsoid from face `f` in `posture` \[m\] (negative: penetration).
 fn clearance(occ: &Occupant, posture: &Posture, pos: &[Vector3<f64>], i: usize, f: &Face) -> f64 {
-    let e = &occ.segments[i].ellipsoid;
-    let r = posture.orientations[i] * e.orientation;
-    let c = pos[i] + posture.orientations[i] * e.centre_m;
-    let nl = r.inverse() * f.normal;
-    let support = e.semi_axes_m.component_mul(&nl).norm();
-    f.normal.dot(&(c - f.point)) - support
+    let e = posed(occ, posture, pos, i);
+    f.normal.dot(&(e.centre - f.point)) - e.extent(&f.normal)
 }
 
 /// Whether segment `i`'s deepest point towards face `f` projects inside the plane's parallelogram
@@ -78,22 +84,9 @@ fn deepest_inside(
     f: &Face,
     corners: &[Vector3<f64>; 4],
 ) -> bool {
-    let e = &occ.segments[i].ellipsoid;
-    let r = posture.orientations[i] * e.orientation;
-    let c = pos[i] + posture.orientations[i] * e.centre_m;
-    let nl = r.inverse() * f.normal;
-    let a2 = e.semi_axes_m.component_mul(&e.semi_axes_m);
-    let support = e.semi_axes_m.component_mul(&nl).norm();
-    let deepest = c - r * a2.component_mul(&nl) / support;
-    let (ea, eb) = (corners[1] - corners[0], corners[3] - corners[0]);
-    let m = nalgebra::Matrix3::from_columns(&[ea, eb, f.normal]);
-    match m.try_inverse() {
-        Some(inv) => {
-            let st = inv * (deepest - corners[0]);
-            (0.0..=1.0).contains(&st.x) && (0.0..=1.0).contains(&st.y)
-        }
-        None => true,
-    }
+    let deepest = posed(occ, posture, pos, i).support(&-f.normal);
+    ContactPlane::parallelogram(corners[0], corners[1], corners[3])
+        .map_or(true, |p| p.contains_projection(&deepest))
 }
 
 /// The nearest of `pairs` (segment index, face) in `posture`: its clearance \[m\] and the pair.
@@ -474,17 +467,7 @@ fn reach(
                 Box::new(move |deg| {
                     let q = turned(deg);
                     let pos = occ.segment_positions_m(&q);
-                    let posed = |k: usize| {
-                        let e = &occ.segments[k].ellipsoid;
-                        PosedEllipsoid {
-                            centre: pos[k] + q.orientations[k] * e.centre_m,
-                            rotation: UnitQuaternion::from_rotation_matrix(
-                                &(q.orientations[k] * e.orientation),
-                            ),
-                            semi_axes: e.semi_axes_m,
-                        }
-                    };
-                    match ellipsoid_ellipsoid(&posed(i), &posed(t)) {
+                    match ellipsoid_ellipsoid(&posed(occ, &q, &pos, i), &posed(occ, &q, &pos, t)) {
                         Some(p) if p.depth > 0.0 => -p.depth,
                         _ => 1.0,
                     }
